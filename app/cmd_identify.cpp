@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -13,6 +15,8 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
+#include "whirl/identify/tm_set.hpp"
+#include "whirl/parallel.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
 #include "whirl/sim/trim.hpp"
@@ -25,21 +29,24 @@ using namespace whirl::sim;
 using namespace whirl::identify;
 
 struct IdentifyOptions {
-    std::string file, trim, blades = "modal", out, v_range;
+    std::string file, trim, blades = "modal", out, v_range, shape = "raised_cosine", linearity = "one";
     std::vector<double> v;
     double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = 1e-6;
-    int modes = 3, widths = 50, steps = 402;
-    bool all_dofs = false, axial = false, linearity = false, json = false;
+    int modes = 3, widths = 50, samples = 50, jobs = 0;
+    bool all_dofs = false, axial = false, json = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
 };
 
 void runIdentify(const IdentifyOptions& o) {
-    PropellerDefinition p = loadPropeller(o.file);
+    ConfigSpec c;
+    c.model_file = o.file;
+    c.prop = loadPropeller(o.file);
+    PropellerDefinition& p = c.prop;
     if (o.k_opt->count()) p.blade.k_scale = o.k_scale;
     if (o.m_opt->count()) p.blade.m_scale = o.m_scale;
     if (!(p.blade.k_scale > 0)) throw InputError("command line", 0, "--k-scale", "must be > 0", fmt::format("{:g}", o.k_scale));
     if (!(p.blade.m_scale > 0)) throw InputError("command line", 0, "--m-scale", "must be > 0", fmt::format("{:g}", o.m_scale));
-    IdentifySettings set;
+    IdentifySettings& set = c.set;
     if (o.blades == "rigid") set.sim.blades = BladeModel::Rigid;
     else if (o.blades == "modal") set.sim.blades = BladeModel::Modal;
     else if (o.blades == "chain") set.sim.blades = BladeModel::Chain;
@@ -48,77 +55,50 @@ void runIdentify(const IdentifyOptions& o) {
     set.sim.accuracy = o.accuracy;
     set.sim.rho = o.rho_opt->count() ? o.rho : p.operating.rho;
     if (!(set.sim.rho >= 0)) throw InputError("command line", 0, "--rho", "air density must be >= 0", fmt::format("{:g}", set.sim.rho));
+    try {
+        set.pulse.shape = parsePulseShape(o.shape);
+    } catch (const Error&) {
+        throw InputError("command line", 0, "--shape", "must be raised_cosine or gaussian", o.shape);
+    }
+    try {
+        c.linearity = parseLinearityCheck(o.linearity);
+    } catch (const Error&) {
+        throw InputError("command line", 0, "--linearity", "must be none, one or all", o.linearity);
+    }
     set.pulse.f_max = o.f_max;
     set.pulse.amplitude = o.amplitude;
     set.pulse.record_widths = o.widths;
-    set.pulse.steps_per_width = o.steps;
+    set.pulse.samples_per_width = o.samples;
     set.all_dofs = o.all_dofs;
     set.axial = o.axial;
-    set.linearity = o.linearity;
     const bool trimmed = !o.trim.empty();
     if (trimmed == (o.pitch_opt->count() > 0)) throw InputError("command line", 0, "--trim", "give exactly one of --trim LAW or --pitch DEG");
-    const std::vector<double> vs = parseSpeeds(o.v, o.v_range, p.operating.v_dive, true);
-    tm::TransferMatrixSet t;
-    std::vector<PointTM> pts;
+    if (trimmed) parseTrimLaw(o.trim);  // validate before any work
+    c.trim = o.trim;
+    c.pitch_075 = o.pitch * kDegToRad;
+    c.v = parseSpeeds(o.v, o.v_range, p.operating.v_dive, true);
+    c.name = std::filesystem::path(o.out).stem().string();
+    // points in parallel (each point's runs in parallel when there are fewer points than jobs)
+    const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int outer = std::min<int>(jobs, static_cast<int>(c.v.size()));
+    set.threads = std::max(1, jobs / std::max(1, outer));
+    std::vector<PointTM> pts(c.v.size());
     const auto t0 = std::chrono::steady_clock::now();
-    double guess = 0;
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-        double pitch = o.pitch * kDegToRad;
-        if (trimmed) {
-            SimSettings s = set.sim;
-            s.pitch_075 = guess;
-            pitch = trimPropeller(p, s, parseTrimLaw(o.trim), p.operating, vs[i]).pitch_075;
-            guess = pitch;
-        }
-        pts.push_back(identifyPoint(p, set, vs[i], pitch));
+    std::mutex progress;
+    std::size_t done = 0;
+    parallelFor(c.v.size(), outer, [&](std::size_t i) {
+        pts[i] = identifyConfigPoint(c, i);
+        std::lock_guard<std::mutex> lock(progress);
+        ++done;
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        spdlog::info("[{}/{}] V = {:.2f} m/s identified (pitch {:.3f} deg), {:.1f} s, ETA {:.0f} s", i + 1, vs.size(), vs[i],
-                     pitch * kRadToDeg, el, el / (i + 1) * (vs.size() - i - 1));
-    }
-    t.resize(vs.size(), pts.front().freq.size());
-    t.V = vs;
-    t.freq = pts.front().freq;
-    for (std::size_t a = 0; a < pts.size(); ++a) {
-        for (std::size_t k = 0; k < t.nf(); ++k)
-            for (int i = 0; i < 6; ++i)
-                for (int j = 0; j < 6; ++j) t.at(a, k, i, j) = pts[a].at(k, i, j);
-        t.trim_pitch_075.push_back(pts[a].pitch_075);
-        t.trim_thrust.push_back(pts[a].steady.thrust);
-        t.trim_torque.push_back(pts[a].steady.torque);
-        t.trim_power.push_back(pts[a].steady.power);
-        t.trim_converged.push_back(1.0);
-        t.quality_linearity.push_back(pts[a].linearity >= 0 ? pts[a].linearity : NAN);
-        t.quality_end_residual.push_back(pts[a].end_residual);
-        t.quality_mirror_error.push_back(pts[a].mirror_error >= 0 ? pts[a].mirror_error : NAN);
-        t.quality_low_frequency_error.push_back(NAN);
-    }
-    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
-    t.units = "SI";
-    t.rotation = toString(p.rotation);
-    t.omega = p.omega;
-    t.rho = set.sim.rho;
-    t.blade_variant = toString(set.sim.blades);
-    t.k_scale = p.blade.k_scale;
-    t.m_scale = p.blade.m_scale;
-    t.n_modes = set.sim.blades == BladeModel::Modal ? set.sim.n_modes : 0;
-    t.trim_law = trimmed ? o.trim : fmt::format("fixed pitch {:g} deg", o.pitch);
-    t.pulse_shape = "raised_cosine";
-    t.pulse_amplitude = set.pulse.amplitude;
-    t.pulse_width = set.pulse.width();
-    t.pulse_steps_per_width = set.pulse.steps_per_width;
-    t.pulse_record_widths = set.pulse.record_widths;
-    t.f_max = set.pulse.f_max;
-    t.mass_removed = false;
-    t.gyroscopic_included = true;
-    t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s, dofs {}{}", t.blade_variant, t.trim_law, vs.front(),
-                                       vs.back(), o.all_dofs ? "all six" : (o.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"),
-                                       ", samples at (k+1/2) dt, RK-Merson"));
-    t.model_file = o.file;
-    t.model_text = p.text;
-    t.model_hash = hashText(p.text);
+        spdlog::info("[{}/{}] V = {:.2f} m/s identified (pitch {:.3f} deg), {:.1f} s, ETA {:.0f} s", done, c.v.size(), c.v[i],
+                     pts[i].pitch_075 * kRadToDeg, el, el / done * (c.v.size() - done));
+    });
+    const tm::TransferMatrixSet t = assembleTmSet(c, pts);
     writeTmFile(o.out, t);
     spdlog::info("{}: {} speeds x {} frequencies written", o.out, t.nV(), t.nf());
     if (o.json) {
+        auto num = [](double x) { return x >= 0 ? ordered_json(x) : ordered_json(nullptr); };
         ordered_json j;
         j["out"] = o.out;
         j["blades"] = t.blade_variant;
@@ -126,8 +106,8 @@ void runIdentify(const IdentifyOptions& o) {
         ordered_json pj = ordered_json::array();
         for (const auto& pt : pts)
             pj.push_back({{"v_m_s", pt.v}, {"pitch_075_deg", pt.pitch_075 * kRadToDeg}, {"thrust_n", pt.steady.thrust},
-                          {"end_residual", pt.end_residual}, {"mirror_error", pt.mirror_error >= 0 ? ordered_json(pt.mirror_error) : ordered_json(nullptr)},
-                          {"linearity", pt.linearity >= 0 ? ordered_json(pt.linearity) : ordered_json(nullptr)}});
+                          {"end_residual", pt.end_residual}, {"mirror_error", num(pt.mirror_error)},
+                          {"linearity", num(pt.linearity)}, {"low_frequency_error", num(pt.low_frequency_error)}});
         j["points"] = pj;
         j["n_freq"] = t.nf();
         j["f_max_hz"] = t.freq.back();
@@ -193,11 +173,16 @@ void registerIdentifyCommands(CLI::App& app) {
         c->add_option("--f-max", o->f_max, "Band of the TM (Hz); pulse width 1/f_max")->check(CLI::PositiveNumber);
         c->add_option("--amplitude", o->amplitude, "Pulse amplitude (m or rad)")->check(CLI::PositiveNumber);
         c->add_option("--record-widths", o->widths, "Record length in pulse widths")->check(CLI::Range(2, 1000));
-        c->add_option("--steps-per-width", o->steps, "Samples per pulse width")->check(CLI::Range(8, 100000));
+        c->add_option("--samples-per-width", o->samples,
+                      "Output samples per pulse width, also the largest integrator step (thesis: 402 fixed steps)")
+            ->check(CLI::Range(8, 100000));
+        c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian");
         c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy")->check(CLI::Range(1e-14, 1e-2));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");
-        c->add_flag("--linearity", o->linearity, "Repeat the theta pulse at half amplitude and report the change");
+        c->add_option("--linearity", o->linearity,
+                      "Half-amplitude theta pulse, relative H change reported: none | one (at the speed nearest V_D) | all");
+        c->add_option("--jobs", o->jobs, "Parallel simulations (0 = all cores)")->check(CLI::NonNegativeNumber);
         c->add_option("--out", o->out, "TM file to write (HDF5)")->required();
         c->add_flag("--json", o->json, "JSON summary on stdout");
         c->callback([o] { runIdentify(*o); });

@@ -1,6 +1,8 @@
 # whirl_identify: pulse identification of hub transfer matrices (FFTW) from the Simbody propeller.
 add_library(whirl_identify
   src/identify.cpp
+  src/tm_set.cpp
+  src/sweep.cpp
   src/tm_ops.cpp)
 target_include_directories(whirl_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(whirl_identify PUBLIC whirl_sim whirl_common PRIVATE PkgConfig::FFTW3)
+target_link_libraries(whirl_identify PUBLIC whirl_sim whirl_common PRIVATE PkgConfig::FFTW3 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Threads::Threads)

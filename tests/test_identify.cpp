@@ -51,14 +51,21 @@ TEST(Identify, TransferFunctionOfAKnownSystem) {
     }
 }
 
+// The sampled DFT ratio of a raised cosine's acceleration to its displacement is -omega^2 only up to
+// aliasing of the acceleration's slowly decaying spectrum (it jumps at the pulse edges): relative error
+// ~ (omega dt)^2 / 24, 6.6e-4 at 30 Hz with the default 50 samples per width, 1e-5 with the thesis' 402. The
+// Gaussian pulse is smooth (no aliasing) and meets 1e-4 at the default sampling.
 TEST(Identify, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
-    for (RotationSense sense : {RotationSense::MinusX, RotationSense::PlusX}) {
+    for (int variant = 0; variant < 4; ++variant) {
+        const RotationSense sense = variant % 2 ? RotationSense::PlusX : RotationSense::MinusX;
         PropellerDefinition p = reference();
         p.rotation = sense;
         IdentifySettings set;
         set.sim.blades = BladeModel::Rigid;
         set.sim.rho = 0.0;
         set.all_dofs = true;
+        if (variant < 2) set.pulse.samples_per_width = 402;  // raised cosine at the thesis' resolution
+        else set.pulse.shape = PulseShape::Gaussian;         // smooth pulse at the default 50 samples per width
         const double pitch = 30 * kDegToRad;
         const PointTM tm = identifyPoint(p, set, 50.0, pitch);
         double m, Ip, It;
@@ -77,7 +84,7 @@ TEST(Identify, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
             for (int i = 0; i < 6; ++i)
                 for (int j : {1, 2, 4, 5}) err = std::max(err, std::abs(tm.at(k, i, j) - A(i, j)) / std::max(scale, m * w * w));
         }
-        EXPECT_LT(err, 1e-4) << toString(sense);
+        EXPECT_LT(err, 1e-4) << toString(sense) << " " << toString(set.pulse.shape);
         EXPECT_LT(tm.mirror_error, 1e-6) << "an axisymmetric rotor: z and psi columns are the turned y and theta columns";
         EXPECT_LT(tm.end_residual, 1e-6) << "no response left after the pulse in vacuum";
     }
@@ -150,4 +157,9 @@ TEST(Identify, RigidBladesLowFrequencyLimitMatchesQuasiSteadyDerivatives) {
     for (int i : {1, 5}) EXPECT_NEAR(tm.at(k, i, 1).imag() / w, Dy[i], 0.02 * dscale) << "row " << i;
     EXPECT_GT(kscale, 100.0);
     EXPECT_LT(tm.end_residual, 0.01);
+    // the stored quality metric: zero-frequency bin vs Whirl's own quasi-static tilt stiffness (frozen hub tilt in
+    // the Simbody model, averaged over a blade passage) -- the same limit reached by a static calculation
+    ASSERT_GE(tm.low_frequency_error, 0.0);
+    EXPECT_LT(tm.low_frequency_error, 0.005);
+    for (int i : {2, 4}) EXPECT_NEAR(tm.at(0, i, 4).real(), Kth[i], 0.02 * kscale) << "zero-frequency bin, row " << i;
 }

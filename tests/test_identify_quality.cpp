@@ -1,5 +1,6 @@
 // Identification quality (issue 4): the identified TM of the modal blade in air does not depend on the pulse
-// amplitude (linearity), on the sampling/integration step, or on mirroring (z, psi columns from y, theta).
+// amplitude (linearity), on the sampling/integration step, on the pulse shape and width, or on mirroring (z, psi
+// columns from y, theta).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,11 +43,16 @@ TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
     EXPECT_LT(a.linearity, 0.005);
     // mirroring: z and psi columns from y and theta by the quarter turn (axisymmetric rotor in axial flow)
     EXPECT_LT(a.mirror_error, 0.01);
-    // time step: half as many samples (and integrator steps) per pulse width
-    IdentifySettings coarse = modalInAir();
-    coarse.pulse.steps_per_width = 201;
-    const PointTM b = identifyPoint(p, coarse, V, pitch);
-    for (int j : {1, 2, 4, 5}) EXPECT_LT(columnError(b, a, j, 30.0), 0.005) << "column " << j;
+    // time step: the thesis' 402 samples (and largest integrator steps) per pulse width against the default 50
+    IdentifySettings fine = modalInAir();
+    fine.pulse.samples_per_width = 402;
+    const PointTM b = identifyPoint(p, fine, V, pitch);
+    for (int j : {1, 2, 4, 5}) EXPECT_LT(columnError(a, b, j, 30.0), 0.005) << "column " << j;
+    // pulse shape: a Gaussian pulse (smooth, spectrum half its DC value at 30 Hz) instead of the raised cosine
+    IdentifySettings gauss = modalInAir();
+    gauss.pulse.shape = PulseShape::Gaussian;
+    const PointTM g = identifyPoint(p, gauss, V, pitch);
+    for (int j : {1, 4}) EXPECT_LT(columnError(g, a, j, 30.0), 0.005) << "Gaussian pulse, column " << j;
     // pulse shape: a pulse twice as wide (f_max 15 Hz) covers 0..15 Hz with the same transfer function
     IdentifySettings wide = modalInAir();
     wide.pulse.f_max = 15.0;
@@ -64,6 +70,7 @@ TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
     }
     ASSERT_GT(den, 0.0);
     EXPECT_LT(err / den, 0.005);
-    std::printf("linearity %.2e, mirror %.2e, step %.2e (theta column), pulse width %.2e, end residual %.2e\n", a.linearity,
-                a.mirror_error, columnError(b, a, 4, 30.0), err / den, a.end_residual);
+    std::printf("linearity %.2e, mirror %.2e, step 50 vs 402 %.2e (theta column), pulse width %.2e, Gaussian %.2e, end residual "
+                "%.2e\n",
+                a.linearity, a.mirror_error, columnError(a, b, 4, 30.0), err / den, columnError(g, a, 4, 30.0), a.end_residual);
 }

@@ -125,7 +125,9 @@ public:
     }
     void dataset(hid_t loc, const char* name, const std::vector<hsize_t>& dims, const double* data) {
         Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-        Hid d(H5Dcreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+        Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        H5Pset_obj_track_times(dcpl, 0);  // no creation times: same data, byte-identical files
+        Hid d(H5Dcreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
         check(d.ok() && H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0, name);
     }
     void check(bool ok, const char* what) const {
@@ -251,7 +253,9 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
             bool any = false;
             for (const auto& s : sets) any = any || !s.second->empty();
             if (!any) return;
-            Hid g(H5Gcreate2(file, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+            Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+            H5Pset_obj_track_times(gcpl, 0);
+            Hid g(H5Gcreate2(file, gname, H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
             w.check(g.ok(), gname);
             for (const auto& s : sets)
                 if (!s.second->empty()) w.dataset(g, s.first, {nV}, s.second->data());
@@ -283,13 +287,14 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
         w.str("pulse_shape", tm.pulse_shape);
         w.num("pulse_amplitude", tm.pulse_amplitude);
         w.num("pulse_width_s", tm.pulse_width);
-        w.num("pulse_steps_per_width", tm.pulse_steps_per_width);
+        w.num("pulse_samples_per_width", tm.pulse_samples_per_width);
         w.num("pulse_record_widths", tm.pulse_record_widths);
         w.num("f_max_hz", tm.f_max);
         w.num("mass_removed", tm.mass_removed ? 1.0 : 0.0);
         w.num("gyroscopic_included", tm.gyroscopic_included ? 1.0 : 0.0);
         w.str("mask", tm.mask);
         w.str("operations", joinLines(tm.operations));
+        w.str("inputs", tm.inputs);
         w.str("model_file", tm.model_file);
         w.str("model_text", tm.model_text);
         w.str("model_hash", tm.model_hash);
@@ -358,13 +363,14 @@ TransferMatrixSet readTmFile(const std::string& path) {
     tm.pulse_shape = r.str("pulse_shape");
     tm.pulse_amplitude = r.num("pulse_amplitude");
     tm.pulse_width = r.num("pulse_width_s");
-    tm.pulse_steps_per_width = r.num("pulse_steps_per_width");
+    tm.pulse_samples_per_width = r.num("pulse_samples_per_width");
     tm.pulse_record_widths = r.num("pulse_record_widths");
     tm.f_max = r.num("f_max_hz");
     tm.mass_removed = r.num("mass_removed") != 0.0;
     tm.gyroscopic_included = r.num("gyroscopic_included") != 0.0;
     tm.mask = r.str("mask");
     tm.operations = splitLines(r.str("operations"));
+    tm.inputs = r.str("inputs");
     tm.model_file = r.str("model_file");
     tm.model_text = r.str("model_text");
     tm.model_hash = r.str("model_hash");

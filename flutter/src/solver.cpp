@@ -2,7 +2,7 @@
 #include "whirl/flutter/solver.hpp"
 
 #include "whirl/error.hpp"
-#include "parallel.hpp"
+#include "whirl/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
@@ -274,7 +274,7 @@ public:
         std::vector<Root> out(n);
         parallelFor(n, o_.threads, [&](std::size_t j) {
             out[j] = refine(sys, sPred[j], prev[j].q, o_.max_iterations, o_.tolerance);
-        });
+        }, 12);
         // roots lost (not converged) or taken twice: search among all roots of the frozen problem
         std::vector<char> bad(n, 0);
         for (std::size_t j = 0; j < n; ++j) {

@@ -1,7 +1,7 @@
 // Whirl stability maps (see stability_map.hpp).
 #include "whirl/flutter/stability_map.hpp"
 
-#include "parallel.hpp"
+#include "whirl/parallel.hpp"
 #include "whirl/error.hpp"
 
 #include <fmt/format.h>

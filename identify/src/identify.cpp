@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "whirl/error.hpp"
+#include "whirl/parallel.hpp"
 
 namespace whirl::identify {
 
@@ -58,13 +59,37 @@ std::array<std::array<double, 6>, 6> quarterTurnX() {
     return Q;
 }
 
+const char* toString(PulseShape s) { return s == PulseShape::RaisedCosine ? "raised_cosine" : "gaussian"; }
+
+PulseShape parsePulseShape(const std::string& s) {
+    if (s == "raised_cosine") return PulseShape::RaisedCosine;
+    if (s == "gaussian") return PulseShape::Gaussian;
+    throw Error(fmt::format("pulse shape must be raised_cosine or gaussian (got '{}')", s));
+}
+
+sim::HubMotion pulseMotion(const PulseSettings& ps, int dof, double A) {
+    if (ps.shape == PulseShape::RaisedCosine) return sim::HubMotion::raisedCosine(dof, A, ps.width(), 0.0);
+    if (dof < 0 || dof > 5) throw Error("hub DOF must be 0..5");
+    const double sg = std::sqrt(2 * std::log(2.0)) / (2 * M_PI * ps.f_max), t0 = 7 * sg;
+    sim::HubMotion m;
+    m.eval = [=](double t, double q[6], double qd[6], double qdd[6]) {
+        for (int i = 0; i < 6; ++i) q[i] = qd[i] = qdd[i] = 0;
+        const double u = (t - t0) / sg, g = A * std::exp(-0.5 * u * u);
+        q[dof] = g;
+        qd[dof] = -g * u / sg;
+        qdd[dof] = g * (u * u - 1) / (sg * sg);
+    };
+    return m;
+}
+
 PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075) {
     const PulseSettings& ps = set.pulse;
-    if (!(ps.f_max > 0) || ps.steps_per_width < 8 || ps.record_widths < 2 || !(ps.amplitude > 0))
-        throw Error("identify: pulse settings need f_max > 0, steps_per_width >= 8, record_widths >= 2, amplitude > 0");
+    if (!(ps.f_max > 0) || ps.samples_per_width < 8 || ps.record_widths < 2 || !(ps.amplitude > 0))
+        throw Error("identify: pulse settings need f_max > 0, samples_per_width >= 8, record_widths >= 2, amplitude > 0");
     sim::SimSettings ss = set.sim;
     ss.v = v;
     ss.pitch_075 = pitch_075;
+    ss.threads = 1;  // parallel over the runs instead (the blades of one run share one System)
     sim::PropellerSimulation sim(prop, ss);
     PointTM out;
     out.v = v;
@@ -74,11 +99,26 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     const int ns = ps.samples() - 1;  // midpoint samples in [0, record]
     // samples at the cell midpoints (k + 1/2) dt: off the pulse edges where the acceleration jumps
     const double t0 = 0.5 * dt;
-    const auto ref = sim.simulate(sim::HubMotion::none(), t_end, dt, t0);
+    // the runs: reference, one pulse per excited DOF, the half-amplitude theta pulse (linearity)
+    std::vector<int> dofs = set.all_dofs ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{1, 4};
+    if (!set.all_dofs && set.axial) dofs = {0, 1, 3, 4};
+    struct Run {
+        int dof;    // -1: reference
+        double A;
+    };
+    std::vector<Run> runs{{-1, 0.0}};
+    for (int d : dofs) runs.push_back({d, ps.amplitude});
+    if (set.linearity) runs.push_back({4, 0.5 * ps.amplitude});
+    std::vector<std::vector<sim::HubLoadSample>> res(runs.size());
+    parallelFor(runs.size(), set.threads, [&](std::size_t r) {
+        spdlog::debug("identify V = {:.2f} m/s: run {} ({})", v, r, runs[r].dof < 0 ? "reference" : kDofNames[runs[r].dof]);
+        res[r] = sim.simulate(runs[r].dof < 0 ? sim::HubMotion::none() : pulseMotion(ps, runs[r].dof, runs[r].A), t_end, dt, t0);
+    });
+    const auto& ref = res[0];
     // the pulse itself, sampled like the responses
     auto pulseSamples = [&](double A) {
         std::vector<double> x(ns);
-        const sim::HubMotion m = sim::HubMotion::raisedCosine(0, A, T, 0.0);
+        const sim::HubMotion m = pulseMotion(ps, 0, A);
         for (int i = 0; i < ns; ++i) {
             double q[6], qd[6], qdd[6];
             m.eval(t0 + i * dt, q, qd, qdd);
@@ -86,13 +126,10 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
         }
         return x;
     };
-    std::vector<int> dofs = set.all_dofs ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{1, 4};
-    if (!set.all_dofs && set.axial) dofs = {0, 1, 3, 4};
     std::vector<std::vector<std::complex<double>>> col(6);  // [dof][nf*6]
     std::size_t nf = 0;
     double peak = 0, tail = 0;
-    auto excite = [&](int dof, double A, std::vector<std::complex<double>>& Hcol) {
-        const auto r = sim.simulate(sim::HubMotion::raisedCosine(dof, A, T, 0.0), t_end, dt, t0);
+    auto reduce = [&](const std::vector<sim::HubLoadSample>& r, double A, std::vector<std::complex<double>>& Hcol) {
         const std::vector<double> x = pulseSamples(A);
         Hcol.clear();
         for (int i = 0; i < 6; ++i) {
@@ -110,10 +147,9 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
             for (std::size_t k = 0; k < nf; ++k) Hcol[k * 6 + i] = h[k];
         }
     };
-    for (int dof : dofs) {
-        spdlog::debug("identify V = {:.2f} m/s: pulse in {}", v, kDofNames[dof]);
-        excite(dof, ps.amplitude, col[dof]);
-        out.identified[dof] = true;
+    for (std::size_t r = 1; r <= dofs.size(); ++r) {
+        reduce(res[r], ps.amplitude, col[runs[r].dof]);
+        out.identified[runs[r].dof] = true;
     }
     const auto Q = quarterTurnX();
     auto turned = [&](const std::vector<std::complex<double>>& c) {
@@ -143,10 +179,24 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     }
     if (set.linearity) {
         std::vector<std::complex<double>> half;
-        excite(4, 0.5 * ps.amplitude, half);
+        reduce(res.back(), 0.5 * ps.amplitude, half);
         out.linearity = relDiff(half, col[4]);
     }
     out.end_residual = peak > 0 ? tail / peak : 0.0;
+    if (ss.rho > 0 && ss.blades == sim::BladeModel::Rigid && !ss.unsteady_lift) {
+        // low-frequency limit vs the quasi-static tilt stiffness (rigid quasi-steady blades in air only)
+        std::array<double, 6> qp{}, qm{};
+        qp[4] = ps.amplitude;
+        qm[4] = -ps.amplitude;
+        const auto lp = sim.calcFrozenStaticLoads(qp), lm = sim.calcFrozenStaticLoads(qm);
+        double num = 0, den = 0;
+        for (int i = 0; i < 6; ++i) {
+            const double k = (lp[i] - lm[i]) / (2 * ps.amplitude);
+            num += std::norm(col[4][i] - k);  // bin 0 of the theta column
+            den += k * k;
+        }
+        out.low_frequency_error = den > 0 ? std::sqrt(num / den) : 0.0;
+    }
     out.H.assign(nf * 36, 0.0);
     for (int j = 0; j < 6; ++j)
         if (!col[j].empty())
@@ -157,6 +207,9 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
                      100 * out.end_residual);
     if (out.mirror_error > 0.01)
         spdlog::warn("identify V = {:.2f} m/s: mirrored columns differ from the identified ones by {:.2f} %", v, 100 * out.mirror_error);
+    if (out.low_frequency_error > 0.02)
+        spdlog::warn("identify V = {:.2f} m/s: the zero-frequency limit of H(theta) differs from the quasi-static tilt stiffness by "
+                     "{:.2f} % (rigid blades: lengthen the record)", v, 100 * out.low_frequency_error);
     if (out.linearity > 0.005)
         spdlog::warn("identify V = {:.2f} m/s: H changes by {:.2f} % at half amplitude (non-linear response)", v, 100 * out.linearity);
     return out;

@@ -10,21 +10,17 @@
 #include "whirl/sim/propeller_sim.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <thread>
 
 #include <Simbody.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "propeller_assembly.hpp"
 #include "whirl/error.hpp"
-#include "chain_blade_sim.hpp"
-#include "whirl/sim/aero.hpp"
-#include "whirl/sim/modal_blade.hpp"
 
 namespace whirl::sim {
-// SimTK's generic comparison operators must not reach fmt's templates: keep the using-directive here,
-// not at global scope.
-using namespace SimTK;
 
 const char* toString(BladeModel b) { return b == BladeModel::Rigid ? "rigid" : b == BladeModel::Modal ? "modal" : "chain"; }
 
@@ -65,306 +61,94 @@ HubMotion HubMotion::harmonic(const std::array<double, 6>& amp, const std::array
     return m;
 }
 
+// ---- PropellerAssembly ------------------------------------------------------------------------
+PropellerAssembly::PropellerAssembly(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces, MobilizedBody& carrier,
+                                     const Transform& X_CH, const PropellerDefinition& p, const ModalBladeData& d,
+                                     const SimSettings& set, const std::vector<int>& blades, const std::vector<double>& eta_ref,
+                                     const ChainBladeData* chain_data, const CarrierMotion* motion)
+    : index(blades) {
+    const HubDefinition& h = p.hub;
+    const double f = static_cast<double>(blades.size()) / p.n_blades;
+    Body::Rigid hubBody(MassProperties(f * h.mass, SimTK::Vec3(0),
+                                       Inertia(f * (h.polar_inertia + p.extra_polar_inertia), f * h.transverse_inertia,
+                                               f * h.transverse_inertia)));
+    const Transform X_spin(Rotation(Pi / 2, YAxis));  // Pin z axis along x_P
+    hub = MobilizedBody::Pin(carrier, X_CH * X_spin, hubBody, X_spin);
+    // minus_x: the hub turns about -x_P; blade k starts at azimuth 2 pi k / N
+    Motion::Custom(hub, new SpinMotion(-p.omega, 0.0));
+    for (int k : blades) {
+        if (chain_data) {
+            chain.push_back(std::make_unique<ChainBlade>(matter, forces, hub, Transform(bladeFrameInHub(k, p.n_blades)),
+                                                         *chain_data, p.aero, set.v, set.rho));
+            continue;
+        }
+        Inertia I(SymMat33(d.inertia[0][0], d.inertia[1][0], d.inertia[1][1], d.inertia[2][0], d.inertia[2][1],
+                           d.inertia[2][2]));
+        const SimTK::Vec3 com = toSim(d.first_moment) / d.mass;
+        Body::Rigid bladeBody(MassProperties(d.mass, com, I));
+        blade.push_back(MobilizedBody::Weld(hub, Transform(bladeFrameInHub(k, p.n_blades)), bladeBody, Transform()));
+        force.push_back(new BladeForce(forces, matter, blade.back(), motion ? &carrier : nullptr, motion, d, p.aero, set, eta_ref));
+        Force::Custom(forces, force.back());
+    }
+}
+
+void PropellerAssembly::initState(State& s, const std::vector<double>& eta_ref) const {
+    if (!eta_ref.empty())
+        for (const auto& c : chain) c->setJointAngles(s, eta_ref);
+}
+
+std::array<double, 6> PropellerAssembly::hubLoads(const SimbodyMatterSubsystem& matter, const MobilizedBody& carrier,
+                                                  const State& s) const {
+    Vector_<SpatialVec> r;
+    matter.calcMobilizerReactionForces(s, r);
+    const SpatialVec& f = r[hub.getMobilizedBodyIndex()];  // on the hub from the carrier, at the hub origin, G
+    const Rotation& R_GC = carrier.getBodyTransform(s).R();
+    const SimTK::Vec3 F = -(~R_GC * f[1]), M = -(~R_GC * f[0]);
+    return {F[0], F[1], F[2], M[0], M[1], M[2]};
+}
+
+std::array<double, 3> PropellerAssembly::tip(const State& s, const ModalBladeData& d) const {
+    std::array<double, 3> t{};
+    if (!chain.empty()) return chain.front()->tip(s);
+    if (force.empty() || d.n_modes == 0) return t;
+    std::vector<double> eta, etad;
+    force.front()->getEta(s, eta, etad);
+    for (int j = 0; j < d.n_modes; ++j) {
+        t[0] += d.tip_flap[j] * eta[j];
+        t[1] += d.tip_lag[j] * eta[j];
+        t[2] += d.tip_torsion[j] * eta[j];
+    }
+    return t;
+}
+
 namespace {
-
-// mirror map of the hub DOFs / loads for the opposite rotation sense (reflection z -> -z of P):
-// polar vectors (x, y, z) -> (x, y, -z); pseudo-vectors (phi, theta, psi) -> (-phi, -theta, psi)
-constexpr double kMirror[6] = {1, 1, -1, -1, -1, 1};
-
-SimTK::Vec3 toSim(const whirl::sim::Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
-
-// ---- prescribed motions ----------------------------------------------------------------------
-// Bushing q = [qx, qy, qz (body-fixed x-y-z angles), px, py, pz]; hub DOFs [x, y, z, phi, theta, psi].
-class CarrierMotion : public Motion::Custom::Implementation {
-public:
-    CarrierMotion(HubMotion m, bool mirror) : m_(std::move(m)), mirror_(mirror) {}
-    Motion::Level getLevel(const State&) const override { return Motion::Position; }
-    void calcPrescribedPosition(const State& s, int nq, Real* q) const override { fill(s.getTime(), q, 0); }
-    void calcPrescribedPositionDot(const State& s, int nq, Real* qd) const override { fill(s.getTime(), qd, 1); }
-    void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdd) const override { fill(s.getTime(), qdd, 2); }
-    void hubAcc(double t, double qdd_bushing[6]) const { fill(t, qdd_bushing, 2); }
-
-private:
-    void fill(double t, Real* out, int which) const {
-        double q[6], qd[6], qdd[6];
-        m_.eval(t, q, qd, qdd);
-        const double* v = which == 0 ? q : which == 1 ? qd : qdd;
-        for (int i = 0; i < 6; ++i) {
-            const double x = mirror_ ? kMirror[i] * v[i] : v[i];
-            out[i < 3 ? i + 3 : i - 3] = x;  // translations -> q[3..5], rotations -> q[0..2]
-        }
-    }
-    HubMotion m_;
-    bool mirror_;
-};
-
-class SpinMotion : public Motion::Custom::Implementation {
-public:
-    SpinMotion(double rate, double q0) : rate_(rate), q0_(q0) {}
-    Motion::Level getLevel(const State&) const override { return Motion::Position; }
-    void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = q0_ + rate_ * s.getTime(); }
-    void calcPrescribedPositionDot(const State&, int, Real* qd) const override { qd[0] = rate_; }
-    void calcPrescribedPositionDotDot(const State&, int, Real* qdd) const override { qdd[0] = 0; }
-
-private:
-    double rate_, q0_;
-};
-
-// ---- one blade: strip aerodynamics + modal coordinates ---------------------------------------
-class BladeForce : public Force::Custom::Implementation {
-public:
-    BladeForce(GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter, const MobilizedBody& root,
-               const MobilizedBody& carrier, const CarrierMotion& motion, const ModalBladeData& data,
-               const AeroDefinition& aero, const SimSettings& set, std::vector<double> eta_ref)
-        : forces_(forces), matter_(matter), root_(root), carrier_(carrier), motion_(motion), d_(data), aero_(aero),
-          set_(set), eta_ref_(std::move(eta_ref)) {}
-
-    void realizeTopology(State& s) const override {
-        const int n = d_.n_modes, nl = nLag();
-        if (n + nl > 0) {
-            zstart_ = forces_.allocateZ(s, Vector(2 * n + nl, 0.0));
-            cache_ = forces_.allocateLazyCacheEntry(s, Stage::Velocity, new Value<Vector>(Vector(n + nl, 0.0)));
-        }
-    }
-    int nLag() const { return set_.unsteady_lift ? 2 * static_cast<int>(d_.strips.size()) : 0; }
-    bool hasStates() const { return d_.n_modes + nLag() > 0; }
-    // steady angle of attack of each strip: reference of the lag states
-    void setAlphaRef(std::vector<double> a) { alpha_ref_ = std::move(a); }
-    // lag angles a_i of the unsteady lift from the z states (2 per strip)
-    void getLag(const State& s, std::vector<double>& lag) const {
-        const int nl = nLag(), n = d_.n_modes;
-        lag.assign(nl, 0.0);
-        if (nl == 0) return;
-        const Vector& z = forces_.getZ(s);
-        for (int i = 0; i < nl; ++i) lag[i] = (alpha_ref_.empty() ? 0.0 : alpha_ref_[i / 2]) + set_.alpha_unit * z[zstart_ + 2 * n + i];
-    }
-    Real calcPotentialEnergy(const State&) const override { return 0; }
-
-    // elastic coordinates from the z states
-    void getEta(const State& s, std::vector<double>& eta, std::vector<double>& etad) const {
-        const int n = d_.n_modes;
-        eta.assign(n, 0.0);
-        etad.assign(n, 0.0);
-        if (n == 0) return;
-        const Vector& z = forces_.getZ(s);
-        for (int k = 0; k < n; ++k) {
-            eta[k] = eta_ref_[k] + set_.eta_unit * z[zstart_ + k];
-            etad[k] = set_.eta_unit * z[zstart_ + n + k];
-        }
-    }
-
-    struct Eval {
-        SimTK::Vec3 F, M;             // loads on the root body about its origin, in B
-        std::vector<double> etadd;    // modal accelerations
-        std::vector<double> lagdot;   // lag-state derivatives (unsteady lift)
-        std::vector<StripState> strips;
-    };
-
-    // Everything at one state; with eta/etad given explicitly (steady-state solver) or from z. lag: the lag
-    // angles of the unsteady lift (nullptr: quasi-steady, as in the steady state where a_i = alpha).
-    Eval evaluate(const State& s, const std::vector<double>& eta, const std::vector<double>& etad, bool want_strips,
-                  const std::vector<double>* lag = nullptr) const {
-        const int n = d_.n_modes;
-        Eval ev;
-        const Transform& X_GB = root_.getBodyTransform(s);
-        const SpatialVec& V_GB = root_.getBodyVelocity(s);
-        const Rotation& R = X_GB.R();
-        const SimTK::Vec3 w = ~R * V_GB[0];      // angular velocity, B
-        const SimTK::Vec3 v0 = ~R * V_GB[1];     // velocity of the B origin, B
-        const SimTK::Vec3 vair = ~R * SimTK::Vec3(-set_.v, 0, 0);
-        ev.F = SimTK::Vec3(0);
-        ev.M = SimTK::Vec3(0);
-        std::vector<double> fgen(n, 0.0);
-        if (lag) ev.lagdot.assign(lag->size(), 0.0);
-        for (std::size_t si = 0; si < d_.strips.size(); ++si) {
-            const auto& st = d_.strips[si];
-            SimTK::Vec3 p = toSim(st.p0), pd(0), th(0);
-            for (int k = 0; k < n; ++k) {
-                const SimTK::Vec3 uk = toSim(st.u[k]) + cross(toSim(st.th[k]), toSim(st.ac));
-                p += uk * eta[k];
-                pd += uk * etad[k];
-                th += toSim(st.th[k]) * eta[k];
-            }
-            const SimTK::Vec3 s1 = toSim(st.s1) + cross(th, toSim(st.s1));
-            const SimTK::Vec3 s2 = toSim(st.s2) + cross(th, toSim(st.s2));
-            const SimTK::Vec3 s3 = toSim(st.s3) + cross(th, toSim(st.s3));
-            const SimTK::Vec3 vp = v0 + cross(w, p) + pd;
-            const SimTK::Vec3 wrel = vair - vp;
-            StripForce sf{};
-            double alpha_eff = 0;
-            const double* alpha_lift = nullptr;
-            if (lag) {  // Jones-Wagner: C_L from the effective angle, lag states driven by the current angle
-                const double w2 = dot(wrel, s2), w3 = dot(wrel, s3);
-                const double alpha_qs = std::atan2(-w3, -w2), W = std::sqrt(w2 * w2 + w3 * w3);
-                const double a[2] = {(*lag)[2 * si], (*lag)[2 * si + 1]};
-                alpha_eff = JonesWagner::effectiveAlpha(alpha_qs, a);
-                alpha_lift = &alpha_eff;
-                JonesWagner::derivatives(alpha_qs, W, 0.5 * st.geom.chord, a, &ev.lagdot[2 * si]);
-            }
-            if (set_.rho > 0)
-                sf = calcStripForce(aero_, set_.rho, st.geom.chord, st.geom.width, {wrel[0], wrel[1], wrel[2]},
-                                    {s1[0], s1[1], s1[2]}, {s2[0], s2[1], s2[2]}, {s3[0], s3[1], s3[2]}, alpha_lift);
-            const SimTK::Vec3 F = toSim(sf.force);
-            ev.F += F;
-            ev.M += cross(p, F);
-            for (int k = 0; k < n; ++k) fgen[k] += dot(F, toSim(st.u[k]) + cross(toSim(st.th[k]), toSim(st.ac)));
-            if (want_strips) ev.strips.push_back({st.geom.r, sf.alpha, sf.cl, sf.cd, sf.at_cl_max});
-        }
-        if (n == 0) return ev;
-        // root-frame accelerations from the prescribed motion (all mobilities are prescribed)
-        Vector udot(matter_.getNU(s), 0.0);
-        double qdd[6];
-        motion_.hubAcc(s.getTime(), qdd);
-        const int u0 = carrier_.getFirstUIndex(s);
-        for (int i = 0; i < 6; ++i) udot[u0 + i] = qdd[i];
-        Vector_<SpatialVec> A_GB;
-        matter_.calcBodyAccelerationFromUDot(s, udot, A_GB);
-        const SimTK::Vec3 al = ~R * A_GB[root_.getMobilizedBodyIndex()][0];
-        const SimTK::Vec3 a0 = ~R * A_GB[root_.getMobilizedBodyIndex()][1];
-        const Mat33 Wx = crossMat(w), Ax = crossMat(al);
-        const Mat33 B = Ax + Wx * Wx;
-        ev.etadd.assign(n, 0.0);
-        for (int k = 0; k < n; ++k) {
-            double acc = fgen[k] - dot(toSim(d_.S[k]), a0);
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) acc -= B[i][j] * d_.Q[k][i][j];
-            for (int j = 0; j < n; ++j) acc -= d_.K[k * n + j] * eta[j] + (d_.G[k * n + j] + d_.D[k * n + j]) * etad[j];
-            ev.etadd[k] = acc;
-        }
-        // elastic part of the root loads: -int rho a_el and its moment (first order in eta)
-        for (int k = 0; k < n; ++k) {
-            const SimTK::Vec3 S = toSim(d_.S[k]);
-            Mat33 Q;
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) Q[i][j] = d_.Q[k][i][j];
-            // acceleration operator on psi_k: etadd I + 2 etad [w]x + eta B
-            const Mat33 A = ev.etadd[k] * Mat33(1) + 2 * etad[k] * Wx + eta[k] * B;
-            ev.F -= A * S;
-            // int rho p0 x (A psi) : eps_abc A_cd Q_db
-            SimTK::Vec3 m1(0), m2(0);
-            const Mat33 AQ = A * Q;   // (A Q)_cb = A_cd Q_db
-            const Mat33 BQt = B * ~Q;  // (B Q^T)_cb = B_cd Q_bd
-            for (int a = 0; a < 3; ++a) {
-                const int b = (a + 1) % 3, c = (a + 2) % 3;
-                m1[a] = AQ[c][b] - AQ[b][c];
-                m2[a] = BQt[c][b] - BQt[b][c];
-            }
-            // int rho psi x (a0 + B p0) eta: S x a0 + eps_abc B_cd Q_bd
-            ev.M -= m1 + eta[k] * (cross(S, a0) + m2);
-        }
-        return ev;
-    }
-
-    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<SimTK::Vec3>&, Vector&) const override {
-        std::vector<double> eta, etad;
-        getEta(s, eta, etad);
-        std::vector<double> lag;
-        getLag(s, lag);
-        const Eval ev = evaluate(s, eta, etad, false, nLag() > 0 ? &lag : nullptr);
-        const Rotation& R = root_.getBodyTransform(s).R();
-        bodyForces[root_.getMobilizedBodyIndex()] += SpatialVec(R * ev.M, R * ev.F);
-        if (hasStates()) {
-            Vector& c = Value<Vector>::updDowncast(forces_.updCacheEntry(s, cache_)).upd();
-            for (int k = 0; k < d_.n_modes; ++k) c[k] = ev.etadd[k];
-            for (int i = 0; i < nLag(); ++i) c[d_.n_modes + i] = ev.lagdot[i];
-            forces_.markCacheValueRealized(s, cache_);
-        }
-    }
-
-    void realizeAcceleration(const State& s) const override {
-        const int n = d_.n_modes, nl = nLag();
-        if (n + nl == 0) return;
-        const Vector& c = Value<Vector>::downcast(forces_.getCacheEntry(s, cache_)).get();
-        const Vector& z = forces_.getZ(s);
-        Vector& zd = forces_.updZDot(s);
-        for (int k = 0; k < n; ++k) {
-            zd[zstart_ + k] = z[zstart_ + n + k];
-            zd[zstart_ + n + k] = c[k] / set_.eta_unit;
-        }
-        for (int i = 0; i < nl; ++i) zd[zstart_ + 2 * n + i] = c[n + i] / set_.alpha_unit;
-    }
-
-    const ModalBladeData& data() const { return d_; }
-
-private:
-    GeneralForceSubsystem& forces_;
-    const SimbodyMatterSubsystem& matter_;
-    MobilizedBody root_, carrier_;
-    const CarrierMotion& motion_;
-    const ModalBladeData& d_;
-    AeroDefinition aero_;
-    SimSettings set_;
-    std::vector<double> eta_ref_;
-    std::vector<double> alpha_ref_;
-    mutable ZIndex zstart_;
-    mutable CacheEntryIndex cache_;
-};
-
-// One blade k in its own System.
-struct BladeSystem {
+// The blades `blades` of the propeller on a prescribed carrier, in one System (the blades are dynamically
+// independent under prescribed hub motion, so disjoint blade groups may run in separate threads).
+struct PropellerSystem {
     MultibodySystem system;
     SimbodyMatterSubsystem matter{system};
     GeneralForceSubsystem forces{system};
     MobilizedBody::Bushing carrier;
-    MobilizedBody::Pin hub;
-    MobilizedBody::Weld blade;
     CarrierMotion* motion = nullptr;  // owned by Simbody
-    BladeForce* force = nullptr;      // owned by Simbody
-    std::unique_ptr<ChainBlade> chain;  // chain blades (then no `blade`, no `force`)
+    std::unique_ptr<PropellerAssembly> prop;
     State state;
 
-    // chain: the chain blade's data; eta_ref is then its initial joint angles (empty: undeformed)
-    BladeSystem(const PropellerDefinition& p, const ModalBladeData& d, const SimSettings& set, int k,
-                const HubMotion& hm, const std::vector<double>& eta_ref, const ChainBladeData* chain_data = nullptr) {
+    // chain: eta_ref is the chain's initial joint angles (empty: undeformed)
+    PropellerSystem(const PropellerDefinition& p, const ModalBladeData& d, const SimSettings& set, const std::vector<int>& blades,
+                    const HubMotion& hm, const std::vector<double>& eta_ref, const ChainBladeData* chain_data = nullptr) {
         const bool mirror = p.rotation == RotationSense::PlusX;
         Body::Rigid massless(MassProperties(0, SimTK::Vec3(0), Inertia(0)));
         carrier = MobilizedBody::Bushing(matter.Ground(), Transform(), massless, Transform());
         motion = new CarrierMotion(hm, mirror);
         Motion::Custom(carrier, motion);
-        const Transform X_spin(Rotation(Pi / 2, YAxis));  // Pin z axis along x_P
-        const HubDefinition& h = p.hub;
-        // the hub of blade system k carries 1/N of the hub's mass properties
-        const double fN = 1.0 / p.n_blades;
-        Body::Rigid hubBody(MassProperties(fN * h.mass, SimTK::Vec3(0),
-                                           Inertia(fN * (h.polar_inertia + p.extra_polar_inertia), fN * h.transverse_inertia,
-                                                   fN * h.transverse_inertia)));
-        hub = MobilizedBody::Pin(carrier, X_spin, hubBody, X_spin);
-        // minus_x: the hub turns about -x_P; blade k starts at azimuth 2 pi k / N
-        Motion::Custom(hub, new SpinMotion(-p.omega, 0.0));
-        if (chain_data) {
-            chain = std::make_unique<ChainBlade>(matter, forces, hub, Transform(bladeFrameInHub(k, p.n_blades)), *chain_data,
-                                                 p.aero, set.v, set.rho);
-            state = system.realizeTopology();
-            if (!eta_ref.empty()) chain->setJointAngles(state, eta_ref);
-            return;
-        }
-        const double psi = 2 * Pi * k / p.n_blades;
-        const SimTK::Vec3 e1(0, std::cos(psi), std::sin(psi)), e3(-1, 0, 0);
-        const SimTK::Vec3 e2 = cross(e3, e1);
-        Mat33 Rm;
-        Rm.col(0) = e1;
-        Rm.col(1) = e2;
-        Rm.col(2) = e3;
-        const Rotation R_HB(Rm, true);
-        Inertia I(SymMat33(d.inertia[0][0], d.inertia[1][0], d.inertia[1][1], d.inertia[2][0], d.inertia[2][1],
-                           d.inertia[2][2]));
-        const SimTK::Vec3 com = toSim(d.first_moment) / d.mass;
-        Body::Rigid bladeBody(MassProperties(d.mass, com, I));
-        blade = MobilizedBody::Weld(hub, Transform(R_HB), bladeBody, Transform());
-        force = new BladeForce(forces, matter, blade, carrier, *motion, d, p.aero, set, eta_ref);
-        Force::Custom(forces, force);
+        prop = std::make_unique<PropellerAssembly>(matter, forces, carrier, Transform(), p, d, set, blades, eta_ref, chain_data, motion);
         state = system.realizeTopology();
+        if (chain_data) prop->initState(state, eta_ref);
     }
-
-    // loads by the propeller (this blade) on the carrier, in the carrier frame, about the hub centre
-    std::array<double, 6> hubLoads(const State& s) const {
-        Vector_<SpatialVec> r;
-        matter.calcMobilizerReactionForces(s, r);
-        const SpatialVec& f = r[hub.getMobilizedBodyIndex()];  // on the hub from the carrier, at the hub origin, G
-        const Rotation& R_GC = carrier.getBodyTransform(s).R();
-        const SimTK::Vec3 F = -(~R_GC * f[1]), M = -(~R_GC * f[0]);
-        return {F[0], F[1], F[2], M[0], M[1], M[2]};
+    void setAlphaRef(const std::vector<double>& a) {
+        for (auto* f : prop->force) f->setAlphaRef(a);
     }
+    std::array<double, 6> hubLoads(const State& s) const { return prop->hubLoads(matter, carrier, s); }
 };
 
 }  // namespace
@@ -379,6 +163,7 @@ struct PropellerSimulation::Impl {
     std::vector<double> alpha_ss;   // steady angle of attack per strip (reference of the unsteady-lift states)
     std::unique_ptr<ChainBladeData> chain;  // BladeModel::Chain
     bool have_steady = false;
+    std::mutex steady_mutex;  // simulate() computes the steady state on first use
 };
 
 PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const SimSettings& settings)
@@ -408,22 +193,21 @@ SteadyState PropellerSimulation::solveSteady() {
     Impl& m = *impl_;
     const int n = m.data.n_modes;
     SteadyState out;
-    // the steady state is the same for every blade (axial flow): solve on blade 0
+    // the steady state is the same for every blade (axial flow): solve on blade 0 alone
     const ChainBladeData* cd = m.chain.get();
-    BladeSystem bs(m.prop, m.data, m.set, 0, HubMotion::none(), std::vector<double>(n, 0.0), cd);
+    PropellerSystem bs(m.prop, m.data, m.set, {0}, HubMotion::none(), std::vector<double>(n, 0.0), cd);
     State& s = bs.state;
     bs.system.prescribe(s);  // prescribed q, u at the state's time (the integrators do this themselves)
     bs.system.realize(s, Stage::Velocity);
     if (cd) {  // chain: Newton on the joint angles, residual = joint accelerations at zero joint speeds
-        const NonlinearResult nr = bs.chain->solveEquilibrium(bs.system, s, m.eta_ss);
+        const NonlinearResult nr = bs.prop->chain.front()->solveEquilibrium(bs.system, s, m.eta_ss);
         m.eta_ss = nr.x;
         out.iterations = nr.iterations;
         out.residual = nr.residual;
     } else if (n > 0) {
         const std::vector<double> zero(n, 0.0);
-        auto residual = [&](const std::vector<double>& eta, std::vector<double>& r) {
-            r = bs.force->evaluate(s, eta, zero, false).etadd;
-        };
+        const BladeForce& f = *bs.prop->force.front();
+        auto residual = [&](const std::vector<double>& eta, std::vector<double>& r) { r = f.evaluate(s, eta, zero, false).etadd; };
         // scale: accelerations ~ omega_1^2 * eta; tolerance relative to the centrifugal forcing
         std::vector<double> r0;
         residual(std::vector<double>(n, 0.0), r0);
@@ -437,24 +221,23 @@ SteadyState PropellerSimulation::solveSteady() {
     }
     m.alpha_ss.clear();  // steady angles of attack: the reference of the unsteady-lift lag states
     if (!cd)
-        for (const auto& st : bs.force->evaluate(s, m.eta_ss, std::vector<double>(n, 0.0), true).strips) m.alpha_ss.push_back(st.alpha);
+        for (const auto& st : bs.prop->force.front()->evaluate(s, m.eta_ss, std::vector<double>(n, 0.0), true).strips)
+            m.alpha_ss.push_back(st.alpha);
     m.have_steady = true;
     out.eta = m.eta_ss;
-    // loads: N identical blades in axial flow -> sum over the azimuths
-    std::array<double, 6> load{};
-    for (int k = 0; k < m.prop.n_blades; ++k) {
-        BladeSystem b(m.prop, m.data, m.set, k, HubMotion::none(), m.eta_ss, cd);
-        if (b.force) b.force->setAlphaRef(m.alpha_ss);
-        b.system.prescribe(b.state);
-        b.system.realize(b.state, Stage::Acceleration);
-        const auto l = b.hubLoads(b.state);
-        for (int i = 0; i < 6; ++i) load[i] += l[i];
-        if (k == 0 && cd) {
-            out.strips = b.chain->strips(b.state);
-            out.tip = b.chain->tip(b.state);
-        } else if (k == 0) {
-            out.strips = b.force->evaluate(b.state, m.eta_ss, std::vector<double>(n, 0.0), true).strips;
-        }
+    // loads: N identical blades in axial flow, all in one system
+    std::vector<int> all(m.prop.n_blades);
+    for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
+    PropellerSystem b(m.prop, m.data, m.set, all, HubMotion::none(), m.eta_ss, cd);
+    b.setAlphaRef(m.alpha_ss);
+    b.system.prescribe(b.state);
+    b.system.realize(b.state, Stage::Acceleration);
+    std::array<double, 6> load = b.hubLoads(b.state);
+    if (cd) {
+        out.strips = b.prop->chain.front()->strips(b.state);
+        out.tip = b.prop->chain.front()->tip(b.state);
+    } else {
+        out.strips = b.prop->force.front()->evaluate(b.state, m.eta_ss, std::vector<double>(n, 0.0), true).strips;
     }
     if (m.prop.rotation == RotationSense::PlusX)
         for (int i = 0; i < 6; ++i) load[i] *= kMirror[i];
@@ -474,70 +257,114 @@ SteadyState PropellerSimulation::solveSteady() {
     return out;
 }
 
+std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth) const {
+    const Impl& m = *impl_;
+    {
+        std::lock_guard<std::mutex> lock(impl_->steady_mutex);
+        if (!m.have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
+    }
+    if (n_azimuth < 1) throw Error("calcFrozenStaticLoads: need n_azimuth >= 1");
+    HubMotion hm;
+    hm.eval = [q](double, double qq[6], double qd[6], double qdd[6]) {
+        for (int i = 0; i < 6; ++i) {
+            qq[i] = q[i];
+            qd[i] = qdd[i] = 0;
+        }
+    };
+    std::vector<int> all(m.prop.n_blades);
+    for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
+    PropellerSystem b(m.prop, m.data, m.set, all, hm, m.eta_ss, m.chain.get());
+    b.setAlphaRef(m.alpha_ss);
+    std::array<double, 6> avg{};
+    const double passage = 2 * Pi / (m.prop.n_blades * m.prop.omega);
+    for (int i = 0; i < n_azimuth; ++i) {
+        b.state.setTime(passage * i / n_azimuth);
+        b.system.prescribe(b.state);
+        b.system.realize(b.state, Stage::Acceleration);
+        const auto l = b.hubLoads(b.state);
+        for (int j = 0; j < 6; ++j) avg[j] += l[j] / n_azimuth;
+    }
+    if (m.prop.rotation == RotationSense::PlusX)
+        for (int j = 0; j < 6; ++j) avg[j] *= kMirror[j];
+    return avg;
+}
+
 std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion, double t_end, double dt_out,
-                                                     double t_first) {
-    Impl& m = *impl_;
+                                                         double t_first) const {
+    const Impl& m = *impl_;
     if (!(dt_out > 0) || !(t_end >= 0)) throw Error("simulate: need dt_out > 0 and t_end >= 0");
-    if (!m.have_steady) solveSteady();
-    const int n = m.data.n_modes;
+    {
+        std::lock_guard<std::mutex> lock(impl_->steady_mutex);  // the run starts from the steady state
+        if (!m.have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
+    }
     const ChainBladeData* cd = m.chain.get();
     if (!(t_first >= 0) || t_first > t_end) throw Error("simulate: need 0 <= t_first <= t_end");
     const int ns = static_cast<int>(std::floor((t_end - t_first) / dt_out + 1e-9)) + 1;
     const int nb = m.prop.n_blades;
-    std::vector<std::vector<HubLoadSample>> per(nb, std::vector<HubLoadSample>(ns));
-    auto runBlade = [&](int k) {
-        BladeSystem b(m.prop, m.data, m.set, k, motion, m.eta_ss, cd);
-        if (b.force) b.force->setAlphaRef(m.alpha_ss);
-        auto sample = [&](const State& s, int i) {
-            HubLoadSample& hs = per[k][i];
-            hs.t = t_first + i * dt_out;
-            hs.load = b.hubLoads(s);
-            if (k == 0 && cd) hs.tip = b.chain->tip(s);
-            if (k == 0 && n > 0) {
-                std::vector<double> eta, etad;
-                b.force->getEta(s, eta, etad);
-                for (int j = 0; j < n; ++j) {
-                    hs.tip[0] += m.data.tip_flap[j] * eta[j];
-                    hs.tip[1] += m.data.tip_lag[j] * eta[j];
-                    hs.tip[2] += m.data.tip_torsion[j] * eta[j];
+    // blade groups: one System per group, one thread per group (SimSettings::threads)
+    const int ng = std::max(1, std::min(nb, m.set.threads > 0 ? m.set.threads
+                                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+    std::vector<std::vector<int>> groups(ng);
+    for (int k = 0; k < nb; ++k) groups[k % ng].push_back(k);
+    std::vector<std::vector<HubLoadSample>> per(ng, std::vector<HubLoadSample>(ns));
+    std::vector<std::string> errors(ng);
+    auto runGroup = [&](int g) {
+        try {
+            PropellerSystem b(m.prop, m.data, m.set, groups[g], motion, m.eta_ss, cd);
+            b.setAlphaRef(m.alpha_ss);
+            const bool first = groups[g].front() == 0;
+            auto sample = [&](const State& s, int i) {
+                HubLoadSample& hs = per[g][i];
+                hs.t = t_first + i * dt_out;
+                hs.load = b.hubLoads(s);
+                if (first) hs.tip = b.prop->tip(s, m.data);
+            };
+            if (m.data.n_modes == 0 && !cd && !m.set.unsteady_lift) {  // rigid quasi-steady blades: no states
+                for (int i = 0; i < ns; ++i) {
+                    b.state.setTime(t_first + i * dt_out);
+                    b.system.prescribe(b.state);
+                    b.system.realize(b.state, Stage::Acceleration);
+                    sample(b.state, i);
+                }
+                return;
+            }
+            RungeKuttaMersonIntegrator integ(b.system);
+            integ.setAccuracy(m.set.accuracy);
+            integ.setMaximumStepSize(dt_out);
+            integ.setAllowInterpolation(false);  // step exactly to each sample: no interpolation error in the loads
+            integ.initialize(b.state);
+            State s;
+            for (int i = 0; i < ns; ++i) {
+                const double t = t_first + i * dt_out;
+                while (integ.getTime() < t - 1e-14 * std::max(1.0, t)) integ.stepTo(t);
+                const State& si = integ.getState();
+                if (si.getSystemStage() >= Stage::Acceleration) {
+                    sample(si, i);
+                } else {
+                    s = si;
+                    b.system.realize(s, Stage::Acceleration);
+                    sample(s, i);
                 }
             }
-        };
-        if (n == 0 && !cd && !m.set.unsteady_lift) {  // rigid quasi-steady blades: no states, loads follow the motion
-            for (int i = 0; i < ns; ++i) {
-                b.state.setTime(t_first + i * dt_out);
-                b.system.prescribe(b.state);
-                b.system.realize(b.state, Stage::Acceleration);
-                sample(b.state, i);
-            }
-            return;
-        }
-        RungeKuttaMersonIntegrator integ(b.system);
-        integ.setAccuracy(m.set.accuracy);
-        integ.setMaximumStepSize(dt_out);
-        integ.setAllowInterpolation(false);  // step exactly to each sample: no interpolation error in the loads
-        integ.initialize(b.state);
-        for (int i = 0; i < ns; ++i) {
-            const double t = t_first + i * dt_out;
-            while (integ.getTime() < t - 1e-14 * std::max(1.0, t)) integ.stepTo(t);
-            State s = integ.getState();
-            b.system.realize(s, Stage::Acceleration);
-            sample(s, i);
+        } catch (const std::exception& e) {
+            errors[g] = e.what();
         }
     };
-    std::vector<std::thread> threads;
-    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    for (int k0 = 0; k0 < nb; k0 += static_cast<int>(hw)) {
-        threads.clear();
-        for (int k = k0; k < std::min(nb, k0 + static_cast<int>(hw)); ++k) threads.emplace_back(runBlade, k);
+    if (ng == 1) {
+        runGroup(0);
+    } else {
+        std::vector<std::thread> threads;
+        for (int g = 0; g < ng; ++g) threads.emplace_back(runGroup, g);
         for (auto& t : threads) t.join();
     }
+    for (const auto& e : errors)
+        if (!e.empty()) throw Error("simulate: " + e);
     std::vector<HubLoadSample> out(ns);
     for (int i = 0; i < ns; ++i) {
         out[i].t = per[0][i].t;
         out[i].tip = per[0][i].tip;
-        for (int k = 0; k < nb; ++k)
-            for (int j = 0; j < 6; ++j) out[i].load[j] += per[k][i].load[j];
+        for (int g = 0; g < ng; ++g)
+            for (int j = 0; j < 6; ++j) out[i].load[j] += per[g][i].load[j];
         if (m.prop.rotation == RotationSense::PlusX)
             for (int j = 0; j < 6; ++j) out[i].load[j] *= kMirror[j];
     }

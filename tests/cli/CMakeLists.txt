@@ -16,3 +16,9 @@ add_test(NAME cli.plot_campbell
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_campbell_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/campbell_propeller.png)
 set_tests_properties(cli.plot_campbell PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
+# scripts/plot_tm.py on TM files of `whirl identify` (rigid, 2 speeds) and `whirl tm remove-mass`;
+# skipped (exit 77) when /usr/bin/python3 lacks matplotlib/numpy/h5py. The plot is left in the build tree.
+add_test(NAME cli.plot_tm
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_tm_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/tm_rigid.png)
+set_tests_properties(cli.plot_tm PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)

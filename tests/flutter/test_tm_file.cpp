@@ -47,7 +47,7 @@ tm::TransferMatrixSet sample() {
     t.trim_law = "windmill";
     t.pulse_amplitude = 5e-4;
     t.pulse_width = 1.0 / 30.0;
-    t.pulse_steps_per_width = 402;
+    t.pulse_samples_per_width = 402;
     t.pulse_record_widths = 50;
     t.f_max = 30;
     t.mass_removed = true;
@@ -109,7 +109,7 @@ TEST(TmFile, RoundTripIsExact) {
     EXPECT_EQ(b.trim_law, "windmill");
     EXPECT_EQ(b.pulse_shape, "raised_cosine");
     EXPECT_EQ(b.pulse_amplitude, 5e-4);
-    EXPECT_EQ(b.pulse_steps_per_width, 402);
+    EXPECT_EQ(b.pulse_samples_per_width, 402);
     EXPECT_EQ(b.f_max, 30);
     EXPECT_TRUE(b.mass_removed);
     EXPECT_FALSE(b.gyroscopic_included);

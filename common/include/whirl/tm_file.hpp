@@ -10,8 +10,8 @@
 //   /quality/{linearity, end_residual, mirror_error, low_frequency_error}  [nV] (optional, NaN = not run)
 //   root attributes: format = "whirl-tm", format_version, frame, units, dof_order, load_order, load_sign,
 //     rotation, omega_rad_s, rho_kg_m3, blade_variant, k_scale, m_scale, n_modes, trim_law, pulse_shape,
-//     pulse_amplitude, pulse_width_s, pulse_steps_per_width, pulse_record_widths, f_max_hz,
-//     mass_removed, gyroscopic_included, mask, operations (one per line, in the order applied),
+//     pulse_amplitude, pulse_width_s, pulse_samples_per_width, pulse_record_widths, f_max_hz,
+//     mass_removed, gyroscopic_included, mask, operations (one per line, in the order applied), inputs,
 //     model_file, model_text, model_hash, whirl_version, H_checksum (FNV-1a of H_re and H_im bytes).
 // Writing is atomic (PATH.tmp.PID, then rename): a reader never sees a half-written file. Reading
 // validates everything and rejects a file Whirl did not write, a truncated or altered one, with a
@@ -62,13 +62,14 @@ struct TransferMatrixSet {
     std::string pulse_shape = "raised_cosine";
     double pulse_amplitude = 0.0;                  // m or rad
     double pulse_width = 0.0;                      // s
-    double pulse_steps_per_width = 0.0;
+    double pulse_samples_per_width = 0.0;
     double pulse_record_widths = 0.0;
     double f_max = 0.0;                            // Hz
     bool mass_removed = false;                     // propeller mass eliminated (Eq. 4.2-4.3)
     bool gyroscopic_included = true;               // gyroscopic terms of the modelled inertia are in H
     std::string mask = "none";                     // none | mask1 | mask2 | mask3
     std::vector<std::string> operations;           // post-processing applied, in order (provenance)
+    std::string inputs;                            // canonical text of the inputs that made H (identify/tm_set.hpp)
     std::string model_file, model_text, model_hash;
     std::string whirl_version;                     // set by writeTmFile when empty
 

@@ -14,16 +14,30 @@
 
 namespace whirl::identify {
 
+enum class PulseShape {
+    RaisedCosine,  // x = A (1 - cos(2 pi t / T)) / 2 on [0, T], T = 1/f_max: spectrum >= half its DC value up to
+                   // f_max (SPEC §4); its acceleration jumps at the edges
+    Gaussian       // x = A exp(-(t - 7 s)^2 / (2 s^2)), s = sqrt(2 ln 2) / (2 pi f_max): spectrum exactly half its DC
+                   // value at f_max; smooth, no aliasing (starts 7 s early: x(0)/A = 2e-11, the hub is at rest to
+                   // round-off; a start at 4 s leaves x'(0) that spoils H below 5 Hz by up to 100 %)
+};
+const char* toString(PulseShape s);
+PulseShape parsePulseShape(const std::string& s);  // "raised_cosine" | "gaussian"; throws whirl::Error
+
+// The thesis (Table 3.3) integrates with 402 fixed time steps per pulse width. Whirl's RK-Merson is adaptive
+// (error-controlled at SimSettings::accuracy); its largest step is the output sample interval
+// width / samples_per_width, and the responses are sampled (for the FFT) at the cell midpoints of that grid.
+// 50 samples per width change H by ~1e-4 relative against 402 (tests/test_identify_quality.cpp) at 1/8 the cost.
 struct PulseSettings {
-    double f_max = 30.0;        // Hz, band covered by the TM (thesis Table 3.3)
-    double amplitude = 5e-4;    // m or rad
-    int steps_per_width = 402;  // output samples per pulse width (also the integrator's largest step)
-    int record_widths = 50;     // record length in pulse widths
-    // raised cosine of width 1/f_max: x = A (1 - cos(2 pi t / T)) / 2 on [0, T]; its spectrum stays above
-    // half its DC value up to f_max (SPEC §4)
+    PulseShape shape = PulseShape::RaisedCosine;
+    double f_max = 30.0;          // Hz, band covered by the TM (thesis Table 3.3)
+    double amplitude = 5e-4;      // m or rad
+    int samples_per_width = 50;   // output samples per pulse width (also the integrator's largest step)
+    int record_widths = 50;       // record length in pulse widths (thesis Table 3.3)
+    // the pulse's time scale: the raised cosine's width 1/f_max (the Gaussian is also sampled on this grid)
     double width() const { return 1.0 / f_max; }
-    double dt() const { return width() / steps_per_width; }
-    int samples() const { return steps_per_width * record_widths + 1; }
+    double dt() const { return width() / samples_per_width; }
+    int samples() const { return samples_per_width * record_widths + 1; }
     double record() const { return dt() * (samples() - 1); }
 };
 
@@ -33,7 +47,12 @@ struct IdentifySettings {
     bool axial = false;          // also identify the x and phi columns
     bool all_dofs = false;       // excite all six DOFs (no mirroring) and report the mirror error
     bool linearity = false;      // repeat the theta pulse at half amplitude and report the H change
+    int threads = 0;             // simulation runs (reference, pulses) in parallel (0 = all cores); results
+                                 // do not depend on it
 };
+
+// The hub motion of a pulse of the given shape in DOF `dof` (0..5).
+sim::HubMotion pulseMotion(const PulseSettings& ps, int dof, double amplitude);
 
 struct PointTM {
     double v = 0, pitch_075 = 0;
@@ -44,6 +63,12 @@ struct PointTM {
     double linearity = -1;                     // relative change of H(:, theta) at half amplitude (-1: not run)
     double end_residual = 0;                   // largest |dF| in the last pulse width / its peak
     double mirror_error = -1;                  // |H_z - Q H_y| / |H_y| and psi vs theta (-1: not run)
+    // |H(0)[:, theta] - K_qs| / |K_qs|: the zero-frequency bin of the theta column against the quasi-static
+    // tilt stiffness K_qs (PropellerSimulation::calcFrozenStaticLoads, central difference at +-amplitude), for
+    // rigid quasi-steady blades in air, where the two must agree (warned above 2 %). Not computed (-1) for
+    // elastic blades: in the rotating frame a static tilt forces them at 1/rev, close to their first flap
+    // mode (1.5P), so their zero-frequency response is dynamic, not quasi-static.
+    double low_frequency_error = -1;
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 

@@ -49,6 +49,8 @@ struct SimSettings {
     double eta_unit = 1e-6;     // modal states are integrated as (eta - eta_steady) / eta_unit
     bool unsteady_lift = false; // Jones' two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)
     double alpha_unit = 1e-6;   // lag states are integrated as (a - alpha_steady) / alpha_unit (rad)
+    int threads = 0;            // simulate(): blade groups integrated in parallel threads (0 = all cores, 1 = one
+                                // System with all blades; the results do not depend on it beyond round-off)
 };
 
 struct HubLoadSample {
@@ -90,10 +92,18 @@ public:
 
     // Equilibrium in the rotating frame, by Newton (SUNDIALS KINSOL) on the modal accelerations.
     SteadyState solveSteady();
-    // Time history from the steady state under prescribed hub motion, loads sampled every dt_out.
+    // Time history from the steady state under prescribed hub motion, loads sampled
+    // every dt_out (solves the steady state on first use). Thread-safe: several simulate() calls may run
+    // concurrently on one object.
     // Samples at t_first + i dt_out <= t_end (t_first = dt_out / 2 keeps samples off the pulse edges, where the
     // raised cosine's acceleration jumps: the midpoint rule then integrates the DFT exactly across them).
-    std::vector<HubLoadSample> simulate(const HubMotion& motion, double t_end, double dt_out, double t_first = 0.0);
+    std::vector<HubLoadSample> simulate(const HubMotion& motion, double t_end, double dt_out, double t_first = 0.0) const;
+
+    // Hub loads (as in simulate) with the hub held at the static displacement q (no hub rates), the blade
+    // states frozen at the steady state, averaged over one blade passage (n_azimuth instants): the
+    // quasi-static hub loads of a rigid-blade rotor (elastic blades: the instantaneous loads with the modal
+    // coordinates frozen, which is not a quasi-static state of theirs).
+    std::array<double, 6> calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth = 16) const;
 
 private:
     struct Impl;

@@ -1,4 +1,4 @@
-// Internal: a deterministic parallel loop for the solvers (not installed).
+// A deterministic parallel loop (flutter solvers, identification runs, sweeps).
 #pragma once
 
 #include <algorithm>
@@ -9,15 +9,15 @@
 #include <thread>
 #include <vector>
 
-namespace whirl::flutter {
-namespace {
+namespace whirl {
 // Runs f(j) for j in [0, n) on up to `threads` threads (0: all cores). Each j is computed by the same
 // code whatever the thread, so results do not depend on the thread count. Rethrows the first exception.
+// min_items: below it the loop runs serially (a thread start costs more than a few small Newton solves).
 template <class F>
-void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 12) {
+void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 1) {
     unsigned nt = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
     nt = static_cast<unsigned>(std::min<std::size_t>(nt, n));
-    if (n < min_items) nt = 1;  // a thread start costs more than a few small Newton solves
+    if (n < min_items) nt = 1;
     if (nt <= 1) {
         for (std::size_t j = 0; j < n; ++j) f(j);
         return;
@@ -46,5 +46,4 @@ void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 12) {
     if (err) std::rethrow_exception(err);
 }
 
-}  // namespace
-}  // namespace whirl::flutter
+}  // namespace whirl

@@ -1,0 +1,181 @@
+#include "whirl/identify/tm_set.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "whirl/conventions.hpp"
+#include "whirl/error.hpp"
+#include "whirl/io.hpp"
+#include "whirl/sim/trim.hpp"
+
+namespace whirl::identify {
+
+LinearityCheck parseLinearityCheck(const std::string& s) {
+    if (s == "none") return LinearityCheck::None;
+    if (s == "one") return LinearityCheck::One;
+    if (s == "all") return LinearityCheck::All;
+    throw Error(fmt::format("linearity check must be none, one or all (got '{}')", s));
+}
+
+const char* toString(LinearityCheck l) { return l == LinearityCheck::None ? "none" : l == LinearityCheck::One ? "one" : "all"; }
+
+namespace {
+std::string describeCommon(const ConfigSpec& c) {
+    const sim::PropellerDefinition& prop = c.prop;
+    const IdentifySettings& set = c.set;
+    const sim::SimSettings& s = set.sim;
+    const PulseSettings& p = set.pulse;
+    std::string d = fmt::format("blades {}", sim::toString(s.blades));
+    if (s.blades == sim::BladeModel::Modal) d += fmt::format(" n_modes {}", s.n_modes);
+    if (s.blades == sim::BladeModel::Chain) d += fmt::format(" n_segments {}", s.n_segments);
+    d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; RK-Merson accuracy {:.17g}, eta_unit {:.17g}, "
+                     "alpha_unit {:.17g}, largest step = sample interval, no interpolation",
+                     prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", s.accuracy, s.eta_unit,
+                     s.alpha_unit);
+    d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
+                     toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
+    d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
+    if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
+    else d += fmt::format("; trim {}", c.trim);
+    d += fmt::format("; propeller {} blades, rotation {}, omega {:.17g} rad/s, extra polar inertia {:.17g} kg m^2; aero "
+                     "cl_alpha {:.17g} cl_max {:.17g} cd_min {:.17g} n_strips {}",
+                     prop.n_blades, toString(prop.rotation), prop.omega, prop.extra_polar_inertia, prop.aero.cl_alpha,
+                     prop.aero.cl_max, prop.aero.cd_min, prop.aero.n_strips);
+    d += "; model text " + hashText(prop.text);
+    return d;
+}
+}  // namespace
+
+std::string ConfigSpec::describe() const {
+    std::string d = describeCommon(*this) + fmt::format("; linearity {}; V", toString(linearity));
+    for (double x : v) d += fmt::format(" {:.17g}", x);
+    return d + " m/s";
+}
+
+std::string ConfigSpec::pointInputs(std::size_t iv) const {
+    return describeCommon(*this) + fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
+}
+
+std::string ConfigSpec::inputsHash() const { return hashText(describe()); }
+
+bool ConfigSpec::linearityAt(std::size_t iv) const {
+    if (linearity == LinearityCheck::All) return true;
+    if (linearity == LinearityCheck::None || v.empty()) return false;
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < v.size(); ++i)
+        if (std::abs(v[i] - prop.operating.v_dive) < std::abs(v[best] - prop.operating.v_dive)) best = i;
+    return iv == best;
+}
+
+PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv) {
+    if (iv >= c.v.size()) throw Error("identifyConfigPoint: speed index out of range");
+    const double V = c.v[iv];
+    double pitch = c.pitch_075;
+    if (!c.trim.empty()) {
+        sim::SimSettings s = c.set.sim;
+        s.pitch_075 = 0;  // the trim's own first guess: the same for every speed (order-independent)
+        pitch = sim::trimPropeller(c.prop, s, sim::parseTrimLaw(c.trim), c.prop.operating, V).pitch_075;
+    }
+    IdentifySettings set = c.set;
+    set.linearity = c.linearityAt(iv);
+    return identifyPoint(c.prop, set, V, pitch);
+}
+
+tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<PointTM>& pts) {
+    if (pts.empty()) throw Error("assembleTmSet: no points");
+    tm::TransferMatrixSet t;
+    t.resize(pts.size(), pts.front().freq.size());
+    t.freq = pts.front().freq;
+    for (std::size_t a = 0; a < pts.size(); ++a) {
+        if (pts[a].freq != t.freq) throw Error("assembleTmSet: the points have different frequency grids");
+        t.V[a] = pts[a].v;
+        for (std::size_t k = 0; k < t.nf(); ++k)
+            for (int i = 0; i < 6; ++i)
+                for (int j = 0; j < 6; ++j) t.at(a, k, i, j) = pts[a].at(k, i, j);
+        t.trim_pitch_075.push_back(pts[a].pitch_075);
+        t.trim_thrust.push_back(pts[a].steady.thrust);
+        t.trim_torque.push_back(pts[a].steady.torque);
+        t.trim_power.push_back(pts[a].steady.power);
+        t.trim_converged.push_back(1.0);
+        t.quality_linearity.push_back(pts[a].linearity >= 0 ? pts[a].linearity : NAN);
+        t.quality_end_residual.push_back(pts[a].end_residual);
+        t.quality_mirror_error.push_back(pts[a].mirror_error >= 0 ? pts[a].mirror_error : NAN);
+        t.quality_low_frequency_error.push_back(pts[a].low_frequency_error >= 0 ? pts[a].low_frequency_error : NAN);
+    }
+    const sim::PropellerDefinition& p = c.prop;
+    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
+    t.units = "SI";
+    t.rotation = toString(p.rotation);
+    t.omega = p.omega;
+    t.rho = c.set.sim.rho;
+    t.blade_variant = sim::toString(c.set.sim.blades);
+    t.k_scale = p.blade.k_scale;
+    t.m_scale = p.blade.m_scale;
+    t.n_modes = c.set.sim.blades == sim::BladeModel::Modal ? c.set.sim.n_modes : 0;
+    t.trim_law = c.trim.empty() ? fmt::format("fixed pitch {:g} deg", c.pitch_075 * kRadToDeg) : c.trim;
+    t.pulse_shape = toString(c.set.pulse.shape);
+    t.pulse_amplitude = c.set.pulse.amplitude;
+    t.pulse_width = c.set.pulse.width();
+    t.pulse_samples_per_width = c.set.pulse.samples_per_width;
+    t.pulse_record_widths = c.set.pulse.record_widths;
+    t.f_max = c.set.pulse.f_max;
+    t.mass_removed = false;
+    t.gyroscopic_included = true;
+    t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
+                                       t.V.back(), t.nV()));
+    t.inputs = c.describe();
+    t.model_file = c.model_file;
+    t.model_text = p.text;
+    t.model_hash = hashText(p.text);
+    return t;
+}
+
+tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts, const std::string& inputs) {
+    if (parts.empty()) throw Error("joinSpeeds: no parts");
+    tm::TransferMatrixSet t = parts.front();
+    std::size_t nv = 0;
+    for (const auto& q : parts) {
+        if (q.freq != t.freq || q.model_hash != t.model_hash || q.units != t.units || q.blade_variant != t.blade_variant ||
+            q.mass_removed != t.mass_removed)
+            throw Error("joinSpeeds: the parts belong to different configurations");
+        nv += q.nV();
+    }
+    t.resize(nv, t.freq.size());
+    t.trim_pitch_075.clear();
+    t.trim_thrust.clear();
+    t.trim_torque.clear();
+    t.trim_power.clear();
+    t.trim_converged.clear();
+    t.quality_linearity.clear();
+    t.quality_end_residual.clear();
+    t.quality_mirror_error.clear();
+    t.quality_low_frequency_error.clear();
+    std::size_t a = 0;
+    auto append = [](std::vector<double>& dst, const std::vector<double>& src, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) dst.push_back(i < src.size() ? src[i] : NAN);
+    };
+    for (const auto& q : parts) {
+        for (std::size_t b = 0; b < q.nV(); ++b, ++a) {
+            t.V[a] = q.V[b];
+            for (std::size_t k = 0; k < t.nf(); ++k)
+                for (int i = 0; i < 6; ++i)
+                    for (int j = 0; j < 6; ++j) t.at(a, k, i, j) = q.at(b, k, i, j);
+        }
+        append(t.trim_pitch_075, q.trim_pitch_075, q.nV());
+        append(t.trim_thrust, q.trim_thrust, q.nV());
+        append(t.trim_torque, q.trim_torque, q.nV());
+        append(t.trim_power, q.trim_power, q.nV());
+        append(t.trim_converged, q.trim_converged, q.nV());
+        append(t.quality_linearity, q.quality_linearity, q.nV());
+        append(t.quality_end_residual, q.quality_end_residual, q.nV());
+        append(t.quality_mirror_error, q.quality_mirror_error, q.nV());
+        append(t.quality_low_frequency_error, q.quality_low_frequency_error, q.nV());
+    }
+    t.operations = {fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(), t.V.back(), t.nV())};
+    t.inputs = inputs;
+    t.validate("joinSpeeds");
+    return t;
+}
+
+}  // namespace whirl::identify
