@@ -5,6 +5,11 @@ add_executable(whirl
   cmd_model.cpp
   cmd_sim.cpp
   cmd_flutter.cpp
-  cmd_identify.cpp)
+  cmd_identify.cpp
+  cmd_study.cpp
+  study.cpp)
 target_link_libraries(whirl PRIVATE whirl_identify whirl_sim whirl_flutter whirl_common CLI11::CLI11)
+# plot scripts and the default study of `whirl run` (source tree)
+target_compile_definitions(whirl PRIVATE WHIRL_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                                          WHIRL_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 install(TARGETS whirl RUNTIME DESTINATION bin)

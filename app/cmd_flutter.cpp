@@ -205,9 +205,21 @@ std::string csvHeader(const ModalModelFile& m, const std::string& method, double
 // ---- whirl flutter ----
 void runFlutter(const std::string& file, const std::string& method_s, const std::string& vrange, const std::string& outdir,
                 bool json) {
+    const ordered_json out = analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir);
+    if (json) printJson(out);
+    else
+        for (const auto& fp : out["flutter_points"])
+            std::cout << fmt::format("{}: V_F = {:.4f} m/s, f_F = {:.4f} Hz ({})\n", fp["name"].get<std::string>(),
+                                     fp["v_m_s"].get<double>(), fp["f_hz"].get<double>(), fp["onset"].get<bool>() ? "onset" : "recovery");
+}
+
+}  // namespace
+
+ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
+                            const std::string& outdir) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
-    const std::vector<double> speeds = vrange.empty() ? m.speeds : parseRange(vrange, "--v-range");
-    checkSpeeds(m, speeds, vrange.empty() ? file + " (flutter.v_min/v_max/n_speeds)" : "--v-range");
+    const std::vector<double> speeds = speeds_in.empty() ? m.speeds : speeds_in;
+    checkSpeeds(m, speeds, speeds_in.empty() ? file + " (flutter.v_min/v_max/n_speeds)" : "--v-range");
     SolverOptions o;
     o.method = method_s.empty() ? m.method : (method_s == "pk" ? Method::PK : Method::GMethod);
     const std::string method = toString(o.method);
@@ -271,16 +283,23 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
         spdlog::info("flutter point: {} at V = {:.4f} m/s, f = {:.4f} Hz ({})", modeName(m, fp.mode), fp.V, fp.f_hz,
                      fp.onset ? "onset" : "recovery");
     if (r.flutter_points.empty()) spdlog::info("no flutter point in {:g}..{:g} m/s", speeds.front(), speeds.back());
-    if (json) printJson(out);
-    else
-        for (const auto& fp : r.flutter_points)
-            std::cout << fmt::format("{}: V_F = {:.4f} m/s, f_F = {:.4f} Hz ({})\n", modeName(m, fp.mode), fp.V, fp.f_hz,
-                                     fp.onset ? "onset" : "recovery");
+    return out;
 }
 
+namespace {
 // ---- whirl map ----
 void runMap(const std::string& file, double V, const std::string& grid, const std::string& method_s, const std::string& outdir,
             bool json) {
+    const ordered_json out = analyseMap(file, V, grid, method_s, outdir);
+    if (json) printJson(out);
+    else std::cout << fmt::format("{} of {} grid points unstable at V = {:g} m/s; {} boundary points; outputs in {}\n",
+                                  out["n_unstable"].get<std::size_t>(), out["critical_damping"].size() * out["x"]["values"].size(),
+                                  V, out["boundary"].size(), outdir);
+}
+}  // namespace
+
+ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method_s,
+                        const std::string& outdir) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
     checkSpeeds(m, {V}, "--v");
     const std::vector<MapAxis> axes = parseMapGrid(grid, m.model, "command line");
@@ -333,12 +352,8 @@ void runMap(const std::string& file, double V, const std::string& grid, const st
     out["outputs"] = {(d / "map.csv").string(), (d / "boundary.csv").string(), (d / "map.json").string()};
     writeFileAtomic((d / "map.json").string(), out.dump(2) + "\n");
     spdlog::info("map: {} of {} grid points unstable, {} boundary points", unstable, map.g.size(), map.boundary.size());
-    if (json) printJson(out);
-    else std::cout << fmt::format("{} of {} grid points unstable at V = {:g} m/s; {} boundary points; outputs in {}\n",
-                                  unstable, map.g.size(), V, map.boundary.size(), outdir);
+    return out;
 }
-
-}  // namespace
 
 // ---- whirl macx ----
 // MACX (Vacher et al. 2010, SPEC §6) between the modes of two analyses at one airspeed, e.g. HR vs TM.

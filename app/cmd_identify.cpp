@@ -137,21 +137,6 @@ void exportCsv(const std::string& file, const std::string& dir) {
     spdlog::info("{}: {} CSV files written to {}", file, t.nV(), dir);
 }
 
-// propeller mass properties from the TM file's embedded model
-void massOf(const tm::TransferMatrixSet& t, const std::string& file, double& m, double& Ip, double& It) {
-    if (t.model_text.empty()) throw Error(file + ": the TM file carries no model text; cannot remove the propeller mass");
-    ModelFile mf = parseModelText(t.model_text, file + " (embedded model)");
-    if (!mf.propeller) throw Error(file + ": the embedded model is not a propeller");
-    PropellerDefinition p = *mf.propeller;
-    p.blade.k_scale = t.k_scale;
-    p.blade.m_scale = t.m_scale;
-    const double pitch = t.trim_pitch_075.empty() ? p.nominal_pitch_075 : t.trim_pitch_075.front();
-    const PropellerMassProperties pm = propellerMassProperties(p, p.collectiveFor(pitch));
-    m = pm.total_mass;
-    Ip = pm.inertia_P[0][0];
-    It = pm.inertia_P[1][1];
-}
-
 }  // namespace
 
 void registerIdentifyCommands(CLI::App& app) {
@@ -220,6 +205,8 @@ void registerIdentifyCommands(CLI::App& app) {
             j["mask"] = t.mask;
             j["operations"] = t.operations;
             j["model_hash"] = t.model_hash;
+            j["H_checksum"] = tm::hChecksum(t.H);
+            j["inputs"] = t.inputs;
             j["whirl_version"] = t.whirl_version;
             printJson(j);
         });
@@ -229,9 +216,7 @@ void registerIdentifyCommands(CLI::App& app) {
         rm->add_flag("--axial", *axial, "Also in x and phi (only when those DOFs were identified)");
         rm->callback([=] {
             tm::TransferMatrixSet t = tm::readTmFile(*in);
-            double m, Ip, It;
-            massOf(t, *in, m, Ip, It);
-            removeMass(t, m, Ip, It, *axial);
+            removePropellerMass(t, *in, *axial);
             tm::writeTmFile(*out, t);
         });
         auto* un = tmc->add_subcommand("units", "Eq. 4.5-4.6: convert between SI and t-mm-s");

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "study.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
@@ -254,6 +255,7 @@ void registerModelCommands(CLI::App& app) {
         c->callback([=] {
             std::vector<const schema::Schema*> all = modelFileSchemas();
             for (const auto* s : flutter::flutterFileSchemas()) all.push_back(s);  // kind: modal (flutter/)
+            all.push_back(&studyFileSchema());                                     // kind: study (app/study.hpp)
             std::cout << (*md ? schema::toMarkdown(all, "Whirl model files") : schema::toText(all));
         });
     }

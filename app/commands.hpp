@@ -19,10 +19,19 @@ void printJson(const nlohmann::ordered_json& j);
 // Throws whirl::InputError naming the option.
 std::vector<double> parseSpeeds(const std::vector<double>& v, const std::string& range, double v_dive, bool increasing);
 
+// Flutter analysis of a modal model file (`whirl flutter`): V-g-f CSV per mode, vgf.h5 and flutter.json in
+// outdir; returns the JSON. speeds empty: the file's flutter section. method "" = the file's, "g" or "pk".
+nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string& method, const std::vector<double>& speeds,
+                                      const std::string& outdir);
+// Stability map (`whirl map`): map.csv, boundary.csv, map.json in outdir; returns the JSON.
+nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method,
+                                  const std::string& outdir);
+
 // Each cmd_*.cpp provides one of these; main.cpp calls them all.
 void registerModelCommands(CLI::App& app);     // modes, describe, schema
 void registerSimCommands(CLI::App& app);       // trim, simulate
 void registerFlutterCommands(CLI::App& app);   // hr, flutter, map
 void registerIdentifyCommands(CLI::App& app);  // identify, tm
+void registerStudyCommands(CLI::App& app);     // sweep, run
 
 }  // namespace whirl::app

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     whirl::app::registerSimCommands(app);
     whirl::app::registerFlutterCommands(app);
     whirl::app::registerIdentifyCommands(app);
+    whirl::app::registerStudyCommands(app);
 
     try {
         app.parse(argc, argv);

@@ -311,6 +311,8 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
     }
 }
 
+std::string hChecksum(const std::vector<std::complex<double>>& H) { return checksum(H); }
+
 TransferMatrixSet readTmFile(const std::string& path) {
     const QuietHdf5 quiet;
     {

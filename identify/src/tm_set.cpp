@@ -87,6 +87,7 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
     tm::TransferMatrixSet t;
     t.resize(pts.size(), pts.front().freq.size());
     t.freq = pts.front().freq;
+    t.trim_pitch_075.clear();  // per-V lists are filled below
     for (std::size_t a = 0; a < pts.size(); ++a) {
         if (pts[a].freq != t.freq) throw Error("assembleTmSet: the points have different frequency grids");
         t.V[a] = pts[a].v;
@@ -141,7 +142,9 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
             throw Error("joinSpeeds: the parts belong to different configurations");
         nv += q.nV();
     }
-    t.resize(nv, t.freq.size());
+    const std::vector<double> freq = t.freq;
+    t.resize(nv, freq.size());
+    t.freq = freq;
     t.trim_pitch_075.clear();
     t.trim_thrust.clear();
     t.trim_torque.clear();

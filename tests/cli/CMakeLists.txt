@@ -22,3 +22,10 @@ add_test(NAME cli.plot_tm
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_tm_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/tm_rigid.png)
 set_tests_properties(cli.plot_tm PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
+
+# Study commands: killed/resumed sweep (bit-identical TMs), bad study files, `whirl run --quick` end to end.
+add_executable(test_study test_study.cpp)
+target_link_libraries(test_study PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_study PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_study whirl)
+gtest_discover_tests(test_study TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 600)

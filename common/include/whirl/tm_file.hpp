@@ -83,6 +83,9 @@ struct TransferMatrixSet {
     void validate(const std::string& who) const;
 };
 
+// FNV-1a checksum of H (the H_checksum attribute).
+std::string hChecksum(const std::vector<std::complex<double>>& H);
+
 // Write atomically; throws whirl::Error naming the file on failure. Sets whirl_version when empty and
 // model_hash from model_text when model_hash is empty.
 void writeTmFile(const std::string& path, const TransferMatrixSet& tm);

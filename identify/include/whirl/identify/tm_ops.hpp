@@ -15,6 +15,11 @@ using Mat6 = std::array<std::array<double, 6>, 6>;
 // Eq. 4.2-4.3: H -= diag(m, m, m, Ip, It, It) omega^2; DOFs x and phi are skipped unless `axial` (they
 // were not identified otherwise, and a negative mass would be added there).
 void removeMass(tm::TransferMatrixSet& tm, double m, double Ip, double It, bool axial);
+// The propeller's mass, polar and transverse inertia about the hub (kg, kg m^2) from the TM file's embedded
+// model (with its k_scale / m_scale, at its first trim pitch); `who` names the file in errors.
+void propellerMassOf(const tm::TransferMatrixSet& tm, const std::string& who, double& m, double& Ip, double& It);
+// removeMass with propellerMassOf.
+void removePropellerMass(tm::TransferMatrixSet& tm, const std::string& who, bool axial);
 
 // Eq. 4.5-4.6: kg-m-s <-> t-mm-s. Forces N = t mm/s^2 unchanged, moments N m -> N mm (x1000),
 // translations m -> mm (x1000), rotations rad; so H_ij scales by (load factor) / (DOF factor).

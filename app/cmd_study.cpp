@@ -1,0 +1,462 @@
+// Study subcommands: `sweep` (the TM sets of a study file, parallel and resumable; issue 4) and `run` (the
+// whole study: TM sets, mass removal, flutter analyses, stability maps, plots and report.md; issue 6).
+//
+// `whirl run` output folder:
+//   tm/<case>.h5, tm/<case>_nomass.h5      TM sets (as identified; propeller mass removed), tm/points/...
+//   flutter/<analysis>/model.yaml          the generated modal model (structure file + this propeller model)
+//   flutter/<analysis>/{flutter.json, vgf.h5, vgf_mode_NN.csv}
+//   maps/<analysis>_V<v>/{map.json, map.csv, boundary.csv}
+//   plots/*.png                            (scripts/plot_tm.py, plot_vgf.py, plot_map.py; matplotlib Agg)
+//   flutter_speeds.csv, summary.json, report.md
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include "commands.hpp"
+#include "study.hpp"
+#include "whirl/conventions.hpp"
+#include "whirl/error.hpp"
+#include "whirl/identify/sweep.hpp"
+#include "whirl/identify/tm_ops.hpp"
+#include "whirl/io.hpp"
+#include "whirl/tm_file.hpp"
+
+namespace whirl::app {
+namespace {
+using nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+ordered_json numOrNull(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
+
+void logProgress(const identify::SweepProgress& p) {
+    spdlog::info("[{}/{}] {} identified; elapsed {:.0f} s, ETA {:.0f} s", p.done, p.total, p.what, p.elapsed_s, p.eta_s);
+}
+
+std::vector<identify::SweepCaseResult> sweepStudy(const Study& st, const std::string& dir, int jobs, bool quick) {
+    identify::SweepOptions o;
+    o.out_dir = dir;
+    o.jobs = jobs;
+    o.progress = logProgress;
+    const auto configs = studyConfigs(st, quick);
+    std::size_t points = 0;
+    for (const auto& c : configs) points += c.v.size();
+    spdlog::info("{}: {} TM sets, {} points (speed x case){}", st.file, configs.size(), points, quick ? ", quick variant" : "");
+    return identify::runSweep(configs, o);
+}
+
+// ---- whirl sweep ----
+void runSweepCommand(const std::string& file, const std::string& out, int jobs, bool quick, bool json) {
+    const Study st = loadStudy(file);
+    const auto res = sweepStudy(st, out, jobs, quick);
+    if (!json) {
+        for (const auto& r : res) std::cout << fmt::format("{}: {} ({} computed, {} reused)\n", r.name, r.tm_file, r.computed, r.reused);
+        return;
+    }
+    ordered_json j;
+    j["study"] = file;
+    j["out"] = out;
+    std::size_t c = 0, r = 0;
+    ordered_json cases = ordered_json::array();
+    for (const auto& x : res) {
+        cases.push_back({{"name", x.name}, {"tm_file", x.tm_file}, {"computed", x.computed}, {"reused", x.reused}});
+        c += x.computed;
+        r += x.reused;
+    }
+    j["cases"] = cases;
+    j["points_computed"] = c;
+    j["points_reused"] = r;
+    j["manifest"] = out + "/manifest.json";
+    printJson(j);
+}
+
+// ---- whirl run ----
+std::string pythonExe() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+
+// Run a plot script; returns "" on success, else the reason (the script's message is in the log).
+std::string plot(const std::string& script, const std::vector<std::string>& args, const std::string& log) {
+    std::string cmd = pythonExe() + " '" + std::string(WHIRL_SCRIPTS_DIR) + "/" + script + "'";
+    for (const auto& a : args) cmd += " '" + a + "'";
+    cmd += " >>'" + log + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (rc == 0) return "";
+    const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return code == 2 ? "a Python package is missing (see " + log + ")" : fmt::format("{} failed (exit {}, see {})", script, code, log);
+}
+
+// The structure file with the flutter section of the study and the first propeller attachment replaced.
+void writeModel(const Study& st, const std::string& path, const std::string& tm_file, double rho, const std::vector<double>& speeds) {
+    YAML::Node n = YAML::LoadFile(st.structure_file);
+    YAML::Node props = n["propellers"];
+    if (!props || !props.IsSequence() || props.size() < 1)
+        throw InputError(st.structure_file, 0, "propellers", "the structure file of a study needs a propeller attachment");
+    YAML::Node a = props[0];
+    if (tm_file.empty()) {  // the structure file's own propeller model (HR): paths made absolute
+        if (a["propeller_file"]) {
+            const fs::path q(a["propeller_file"].as<std::string>());
+            a["propeller_file"] = q.is_absolute() ? q.string() : (fs::path(st.structure_file).parent_path() / q).lexically_normal().string();
+        }
+    } else {
+        for (const char* k : {"propeller_file", "theodorsen_lag", "rotor_inertia", "derivatives", "transform", "tm_file"}) a.remove(k);
+        a["model"] = "tm";
+        a["tm_file"] = fs::absolute(tm_file).lexically_normal().string();
+        a["tm_low_speed"] = "quadratic";  // SPEC §4: below the first TM speed, its TM scaled by (V / V_min)^2
+    }
+    for (const char* k : {"hub_modes_file"})
+        if (a[k]) {
+            const fs::path q(a[k].as<std::string>());
+            if (!q.is_absolute()) a[k] = (fs::path(st.structure_file).parent_path() / q).lexically_normal().string();
+        }
+    YAML::Node f = n["flutter"] ? n["flutter"] : YAML::Node(YAML::NodeType::Map);
+    f["rho"] = rho;
+    f["v_min"] = speeds.front();
+    f["v_max"] = speeds.back();
+    f["n_speeds"] = static_cast<int>(speeds.size());
+    f["method"] = st.method;
+    n["flutter"] = f;
+    YAML::Emitter e;
+    e << n;
+    writeFileAtomic(path, fmt::format("# generated by whirl run from {} (study {}); propeller model: {}\n{}\n", st.structure_file,
+                                      st.file, tm_file.empty() ? "the structure file's own" : tm_file, e.c_str()));
+}
+
+struct Analysis {
+    std::string name, label, model;
+    double v_f = NAN, f_f = NAN;   // first onset (lowest speed)
+    std::string mode;
+    std::optional<double> thesis;
+    ordered_json json;
+};
+
+void firstOnset(Analysis& a) {
+    for (const auto& fp : a.json["flutter_points"]) {
+        if (!fp["onset"].get<bool>()) continue;
+        const double v = fp["v_m_s"].get<double>();
+        if (!std::isfinite(a.v_f) || v < a.v_f) {
+            a.v_f = v;
+            a.f_f = fp["f_hz"].get<double>();
+            a.mode = fp["name"].get<std::string>();
+        }
+    }
+}
+
+std::string fmtV(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "stable"; }
+
+struct RunOptions {
+    std::string file, out;
+    int jobs = 0;
+    bool quick = false, json = false, plots = true;
+};
+
+void runStudy(const RunOptions& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Study st = loadStudy(o.file);
+    if (st.structure_file.empty()) throw InputError(o.file, 0, "structure_file", "whirl run needs a structure file");
+    const std::string dir = o.out.empty() ? "run-" + st.name + (o.quick ? "-quick" : "") : o.out;
+    fs::create_directories(dir + "/plots");
+    const std::string log = dir + "/plots/plot.log";
+    std::ofstream(log, std::ios::trunc).close();
+    spdlog::info("whirl run {} -> {}{}", o.file, dir, o.quick ? " (quick)" : "");
+
+    // 1. TM sets (cached, resumable)
+    const auto sweep = sweepStudy(st, dir + "/tm", o.jobs, o.quick);
+    const auto configs = studyConfigs(st, o.quick);
+    // 2. propeller mass removed (Eq. 4.2-4.3)
+    std::vector<tm::TransferMatrixSet> tms;
+    for (const auto& r : sweep) {
+        tm::TransferMatrixSet t = tm::readTmFile(r.tm_file);
+        tms.push_back(t);
+        identify::removePropellerMass(t, r.tm_file, false);
+        tm::writeTmFile(dir + "/tm/" + r.name + "_nomass.h5", t);
+    }
+    // 3. flutter
+    const sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
+    const double rho = configs.front().set.sim.rho;
+    std::vector<double> speeds;
+    {
+        const YAML::Node n = YAML::LoadFile(st.structure_file);
+        double a = st.v_min, b = st.v_max;
+        int ns = o.quick ? st.quick_n_speeds : st.n_speeds;
+        if (!(a > 0)) a = n["flutter"] && n["flutter"]["v_min"] ? n["flutter"]["v_min"].as<double>() : 0.2 * prop.operating.v_dive;
+        if (!(b > 0)) b = n["flutter"] && n["flutter"]["v_max"] ? n["flutter"]["v_max"].as<double>() : 1.4 * prop.operating.v_dive;
+        if (ns < 2) ns = n["flutter"] && n["flutter"]["n_speeds"] ? n["flutter"]["n_speeds"].as<int>() : 121;
+        for (int i = 0; i < ns; ++i) speeds.push_back(a + (b - a) * i / (ns - 1));
+    }
+    std::vector<Analysis> an;
+    if (st.hr) an.push_back({"hr", "HR (Houbolt-Reed, Theodorsen lag)", "", NAN, NAN, "", st.thesis_hr, {}});
+    for (const auto& r : sweep)
+        for (const auto& c : st.cases)
+            if (c.name == r.name) an.push_back({c.name, c.label, dir + "/tm/" + r.name + "_nomass.h5", NAN, NAN, "", c.thesis_v, {}});
+    for (auto& a : an) {
+        const std::string d = dir + "/flutter/" + a.name;
+        fs::create_directories(d);
+        const std::string tmf = a.model;
+        a.model = d + "/model.yaml";
+        writeModel(st, a.model, tmf, rho, speeds);
+        a.json = analyseFlutter(a.model, st.method, {}, d);
+        firstOnset(a);
+        spdlog::info("flutter {}: V_F = {} m/s{}", a.name, fmtV(a.v_f), std::isfinite(a.v_f) ? fmt::format(", {:.3f} Hz ({})", a.f_f, a.mode) : "");
+        if (o.plots) {
+            const std::string why = plot("plot_vgf.py", {d + "/flutter.json", "--out", dir + "/plots/vgf_" + a.name + ".png"}, log);
+            if (!why.empty()) spdlog::warn("plot of {}: {}", a.name, why);
+        }
+    }
+    // 4. maps
+    ordered_json maps = ordered_json::array();
+    const std::string grid = o.quick ? st.quick_map_grid : st.map_grid;
+    for (const auto& m : st.maps) {
+        if (o.quick && !m.quick) continue;
+        const Analysis* a = nullptr;
+        for (const auto& x : an)
+            if (x.name == m.name) a = &x;
+        if (!a) continue;  // a case left out of --quick
+        for (double V : m.v) {
+            const std::string name = fmt::format("{}_V{:.1f}", m.name, V), d = dir + "/maps/" + name;
+            fs::create_directories(d);
+            const ordered_json mj = analyseMap(a->model, V, grid, st.method, d);
+            maps.push_back({{"analysis", m.name}, {"v_m_s", V}, {"dir", d}, {"n_unstable", mj["n_unstable"]},
+                            {"n_points", mj["x"]["values"].size() * mj["y"]["values"].size()}, {"n_boundary", mj["boundary"].size()}});
+            if (o.plots) {
+                const std::string why = plot("plot_map.py", {d + "/map.json", "--out", dir + "/plots/map_" + name + ".png"}, log);
+                if (!why.empty()) spdlog::warn("plot of map {}: {}", name, why);
+            }
+        }
+    }
+    // 5. TM plots (thesis Fig. 3.4): the identified sets with the mass removed, at V_D
+    std::vector<std::string> tm_plots;
+    if (o.plots && !sweep.empty()) {
+        std::vector<std::string> args;
+        for (std::size_t i = 0; i < sweep.size() && i < 4; ++i) args.push_back(dir + "/tm/" + sweep[i].name + "_nomass.h5");
+        double vbest = tms.front().V.front();
+        for (double v : tms.front().V)
+            if (std::abs(v - prop.operating.v_dive) < std::abs(vbest - prop.operating.v_dive)) vbest = v;
+        args.insert(args.end(), {"--v", fmt::format("{:.10g}", vbest), "--out", dir + "/plots/tm_entries.png", "--title",
+                                 fmt::format("TM entries (propeller mass removed) at V = {:.1f} m/s", vbest)});
+        const std::string why = plot("plot_tm.py", args, log);
+        if (!why.empty()) spdlog::warn("TM plot: {}", why);
+        else tm_plots.push_back("plots/tm_entries.png");
+    }
+
+    // 6. tables, summary, report
+    std::string csv = fmt::format("# whirl {} run of {} (hash {}); V_F: lowest onset of the g-method ({} speeds {:g}..{:g} m/s)\n",
+                                  whirl::version(), st.file, st.hash, speeds.size(), speeds.front(), speeds.back());
+    csv += "analysis,label,v_f,f_f,mode,thesis_v_f\n-,-,m/s,Hz,-,m/s\n";
+    ordered_json fsj, rows = ordered_json::array();
+    for (const auto& a : an) {
+        csv += fmt::format("{},\"{}\",{},{},{},{}\n", a.name, a.label, std::isfinite(a.v_f) ? fmt::format("{:.6g}", a.v_f) : "",
+                           std::isfinite(a.f_f) ? fmt::format("{:.6g}", a.f_f) : "", a.mode,
+                           a.thesis ? (std::isfinite(*a.thesis) ? fmt::format("{:.6g}", *a.thesis) : "stable") : "");
+        fsj[a.name] = numOrNull(a.v_f);
+        rows.push_back({{"analysis", a.name}, {"label", a.label}, {"v_f_m_s", numOrNull(a.v_f)}, {"f_f_hz", numOrNull(a.f_f)},
+                        {"mode", a.mode}, {"thesis_v_f_m_s", a.thesis ? numOrNull(*a.thesis) : ordered_json(nullptr)},
+                        {"dir", dir + "/flutter/" + a.name}});
+    }
+    writeFileAtomic(dir + "/flutter_speeds.csv", csv);
+    ordered_json quality = ordered_json::array();
+    for (std::size_t i = 0; i < tms.size(); ++i) {
+        auto mx = [](const std::vector<double>& v) {
+            double m = NAN;
+            for (double x : v)
+                if (std::isfinite(x)) m = std::isfinite(m) ? std::max(m, x) : x;
+            return m;
+        };
+        quality.push_back({{"case", sweep[i].name}, {"linearity_max", numOrNull(mx(tms[i].quality_linearity))},
+                           {"end_residual_max", numOrNull(mx(tms[i].quality_end_residual))},
+                           {"low_frequency_error_max", numOrNull(mx(tms[i].quality_low_frequency_error))},
+                           {"computed", sweep[i].computed}, {"reused", sweep[i].reused}});
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ordered_json sum;
+    sum["study"] = o.file;
+    sum["study_hash"] = st.hash;
+    sum["whirl_version"] = whirl::version();
+    sum["quick"] = o.quick;
+    sum["out"] = dir;
+    sum["flutter_speeds"] = fsj;
+    sum["analyses"] = rows;
+    sum["maps"] = maps;
+    sum["tm_quality"] = quality;
+    sum["units"] = {{"v", "m/s"}, {"f", "Hz"}};
+    sum["elapsed_s"] = elapsed;
+    writeFileAtomic(dir + "/summary.json", sum.dump(2) + "\n");
+
+    // report.md: numbers and a discussion generated from them
+    auto find = [&](const std::string& n) -> const Analysis* {
+        for (const auto& a : an)
+            if (a.name == n) return &a;
+        return nullptr;
+    };
+    std::ostringstream r;
+    r << "# Whirl study report: " << st.name << (o.quick ? " (quick variant)" : "") << "\n\n";
+    r << fmt::format("Study `{}` (hash {}), propeller `{}`, structure `{}`, Whirl {}. Trim {}; {} TM speeds per case; flutter by "
+                     "the {} over {} speeds {:.1f}..{:.1f} m/s, rho {:g} kg/m^3. All numbers below are generated from the "
+                     "outputs in this folder ({:.0f} s).\n\n",
+                     st.file, st.hash, st.propeller_file, st.structure_file, whirl::version(), configs.front().trim,
+                     configs.front().v.size(), st.method == "g" ? "g-method" : "p-k method", speeds.size(), speeds.front(),
+                     speeds.back(), rho, elapsed);
+    if (!st.description.empty()) r << st.description << "\n\n";
+    r << "## Flutter speeds (thesis Table 3.4 form)\n\n";
+    r << "| analysis | V_F (m/s) | V_F / V_D | f_F (Hz) | mode | thesis V_F (m/s) | ours / thesis |\n|---|---|---|---|---|---|---|\n";
+    const double vd = prop.operating.v_dive;
+    for (const auto& a : an) {
+        std::string th = "-", ratio = "-";
+        if (a.thesis) {
+            th = fmtV(*a.thesis);
+            if (std::isfinite(*a.thesis) && std::isfinite(a.v_f)) ratio = fmt::format("{:.3f}", a.v_f / *a.thesis);
+            else if (!std::isfinite(*a.thesis) && !std::isfinite(a.v_f)) ratio = "both stable";
+        }
+        r << fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", a.label, fmtV(a.v_f),
+                         std::isfinite(a.v_f) ? fmt::format("{:.3f}", a.v_f / vd) : "-",
+                         std::isfinite(a.f_f) ? fmt::format("{:.3f}", a.f_f) : "-", a.mode.empty() ? "-" : a.mode, th, ratio);
+    }
+    r << fmt::format("\n\"stable\": no onset of flutter up to {:.1f} m/s. Tables: `flutter_speeds.csv`, `summary.json`; V-g-f per "
+                     "analysis in `flutter/<analysis>/`.\n\n",
+                     speeds.back());
+    r << "## Discussion\n\n";
+    const Analysis* hr = find("hr");
+    if (hr && st.thesis_hr && std::isfinite(hr->v_f))
+        r << fmt::format("* **Calibration.** The HR flutter speed of the reference propeller is {:.2f} m/s, {:+.1f} % from the "
+                         "thesis' {:.2f} m/s (required: within 3 %). The thesis gives no blade geometry; the planform of "
+                         "`models/propeller.yaml` was checked against the HR speed by a one-at-a-time sensitivity study "
+                         "(`docs/calibration.md`, `scripts/hr_sensitivity.py`): root cut-out and taper move it by a few per cent, "
+                         "a uniform chord scale barely, twist and C_D,min not at all (HR has no drag or steady lift).\n",
+                         hr->v_f, 100 * (hr->v_f / *st.thesis_hr - 1), *st.thesis_hr);
+    const Analysis* rig = find("tm_rigid");
+    if (hr && rig) {
+        if (std::isfinite(hr->v_f) && std::isfinite(rig->v_f))
+            r << fmt::format("* **TM rigid vs HR.** The rigid-blade TM gives {:.2f} m/s, {:+.1f} % against HR (thesis: TM rigid "
+                             "146.79 vs HR 138.22, +6.2 %). The TM linearises the strip loads about the trimmed operating point "
+                             "including drag and steady lift, and uses quasi-steady strips (no lift deficiency) unless "
+                             "unsteady lift is switched on; HR uses Theodorsen's lift deficiency at the blades' 1/rev reduced "
+                             "frequency and omits the steady loading by construction (SPEC §8 rung 5), so the two differ by "
+                             "physics, not error.\n",
+                             rig->v_f, 100 * (rig->v_f / hr->v_f - 1));
+        else
+            r << fmt::format("* **TM rigid vs HR.** HR: {} m/s, TM rigid: {} m/s.\n", fmtV(hr->v_f), fmtV(rig->v_f));
+    }
+    // elastic trend over k_scale (cases with m_scale 1 and modal blades)
+    std::vector<std::pair<double, const Analysis*>> trend;
+    std::map<std::pair<double, double>, const Analysis*> km;
+    for (const auto& c : st.cases) {
+        const Analysis* a = find(c.name);
+        if (!a || c.config.set.sim.blades != sim::BladeModel::Modal) continue;
+        km[{c.config.prop.blade.k_scale, c.config.prop.blade.m_scale}] = a;
+        if (c.config.prop.blade.m_scale == 1.0 && c.config.prop.aero.cd_min == prop.aero.cd_min) trend.push_back({c.config.prop.blade.k_scale, a});
+    }
+    if (!trend.empty()) {
+        std::sort(trend.begin(), trend.end(), [](auto& x, auto& y) { return x.first > y.first; });
+        r << "* **Blade elasticity (k_scale, m_scale 1).** ";
+        for (std::size_t i = 0; i < trend.size(); ++i)
+            r << fmt::format("{}k = {:g}: {} m/s", i ? "; " : "", trend[i].first, fmtV(trend[i].second->v_f));
+        r << ". Thesis: k 10: 167.66, k 2 and 1: stable to 1.4 V_D, k 0.5: 192.71, k 0.25: 70.88 m/s. ";
+        if (rig && std::isfinite(rig->v_f)) {
+            int above = 0, n = 0;
+            for (auto& t : trend)
+                if (t.first >= 1.0) {
+                    ++n;
+                    above += !std::isfinite(t.second->v_f) || t.second->v_f > rig->v_f;
+                }
+            if (n) r << fmt::format("Of the {} cases with k >= 1, {} flutter above the rigid-blade TM (or not at all): blade elasticity "
+                                    "{} as in the thesis. ", n, above, above == n ? "is stabilising" : "is not uniformly stabilising");
+        }
+        r << "\n";
+    }
+    {
+        auto at = [&](double k, double m) -> const Analysis* {
+            auto it = km.find({k, m});
+            return it == km.end() ? nullptr : it->second;
+        };
+        const Analysis *k2m1 = at(2, 1), *k2m2 = at(2, 2), *k1m1 = at(1, 1), *k1m05 = at(1, 0.5);
+        if (k2m1 && k2m2 && k1m1 && k1m05)
+            r << fmt::format("* **Mass vs stiffness (thesis §3.3.2).** k 2 / m 1: {}; k 2 / m 2: {}; k 1 / m 1: {}; k 1 / m 0.5: {} m/s. "
+                             "Doubling the mass at constant stiffness halves the blade's frequency squared like halving the "
+                             "stiffness, yet the thesis found that the stiffness, not the mass, drives the stabilisation; compare "
+                             "k 2 / m 2 with k 1 / m 1 (same frequencies) above.\n",
+                             fmtV(k2m1->v_f), fmtV(k2m2->v_f), fmtV(k1m1->v_f), fmtV(k1m05->v_f));
+    }
+    for (const auto& c : st.cases)
+        if (c.config.prop.aero.cd_min != prop.aero.cd_min)
+            for (const auto& b : st.cases)
+                if (b.config.prop.aero.cd_min == prop.aero.cd_min && b.config.set.sim.blades == c.config.set.sim.blades &&
+                    b.config.prop.blade.k_scale == c.config.prop.blade.k_scale && b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
+                    const Analysis *x = find(c.name), *y = find(b.name);
+                    if (x && y)
+                        r << fmt::format("* **C_D,min sensitivity.** {} with C_D,min = {:g}: {} m/s; with the thesis' {:g}: {} m/s. The "
+                                         "unusually high thesis drag (0.15) enters the TM through the trim and the linearised "
+                                         "drag terms; HR ignores it.\n",
+                                         c.label, c.config.prop.aero.cd_min, fmtV(x->v_f), prop.aero.cd_min, fmtV(y->v_f));
+                }
+    r << "\n## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
+    for (const auto& q : quality) {
+        auto f = [&](const char* k) { return q[k].is_null() ? std::string("-") : fmt::format("{:.2e}", q[k].get<double>()); };
+        r << fmt::format("| {} | {} / {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["computed"].get<std::size_t>(),
+                         q["reused"].get<std::size_t>(), f("linearity_max"), f("end_residual_max"), f("low_frequency_error_max"));
+    }
+    r << "\nLinearity: relative H change of a half-amplitude theta pulse; end residual: response left in the last pulse width "
+         "relative to its peak; low-frequency error: zero-frequency bin against the quasi-static tilt stiffness (rigid blades).\n\n";
+    if (!maps.empty()) {
+        r << "## Stability maps\n\n| analysis | V (m/s) | unstable grid points | boundary points | plot |\n|---|---|---|---|---|\n";
+        for (const auto& m : maps) {
+            const std::string name = fmt::format("{}_V{:.1f}", m["analysis"].get<std::string>(), m["v_m_s"].get<double>());
+            r << fmt::format("| {} | {:.1f} | {} of {} | {} | {} |\n", m["analysis"].get<std::string>(), m["v_m_s"].get<double>(),
+                             m["n_unstable"].get<std::size_t>(), m["n_points"].get<std::size_t>(), m["n_boundary"].get<std::size_t>(),
+                             o.plots ? fmt::format("![map](plots/map_{}.png)", name) : "-");
+        }
+        r << fmt::format("\nGrid: `{}` (structure file parameters).\n\n", grid);
+    }
+    if (o.plots) {
+        r << "## Plots\n\n";
+        for (const auto& p : tm_plots) r << "![TM entries](" << p << ")\n\n";
+        for (const auto& a : an) r << fmt::format("V-g-f {}: ![vgf](plots/vgf_{}.png)\n\n", a.label, a.name);
+        r << "Plot messages: `plots/plot.log`.\n";
+    }
+    writeFileAtomic(dir + "/report.md", r.str());
+    spdlog::info("whirl run: {} analyses, {} maps; report {}/report.md ({:.0f} s)", an.size(), maps.size(), dir, elapsed);
+    if (o.json) printJson(sum);
+    else
+        for (const auto& a : an) std::cout << fmt::format("{}: V_F = {}\n", a.name, fmtV(a.v_f));
+}
+
+}  // namespace
+
+void registerStudyCommands(CLI::App& app) {
+    {
+        auto* c = app.add_subcommand("sweep", "Identify every TM set of a study file (cases x speeds) in parallel; resumable: an "
+                                              "interrupted sweep recomputes only unfinished points");
+        auto file = std::make_shared<std::string>(), out = std::make_shared<std::string>();
+        auto jobs = std::make_shared<int>(0);
+        auto quick = std::make_shared<bool>(false), json = std::make_shared<bool>(false);
+        c->add_option("STUDY", *file, "Study file (YAML, kind: study)")->required()->check(CLI::ExistingFile);
+        c->add_option("--out", *out, "Output folder (TM files, points/, manifest.json)")->required();
+        c->add_option("--jobs", *jobs, "Points in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+        c->add_flag("--quick", *quick, "The study's quick variant");
+        c->add_flag("--json", *json, "JSON summary on stdout");
+        c->callback([=] { runSweepCommand(*file, *out, *jobs, *quick, *json); });
+    }
+    {
+        auto* c = app.add_subcommand("run", "Run a study end to end: TM sets (cached), mass removal, flutter (HR and TM), stability "
+                                            "maps, plots and report.md; default study: models/study-2dof.yaml");
+        auto o = std::make_shared<RunOptions>();
+        o->file = std::string(WHIRL_MODELS_DIR) + "/study-2dof.yaml";
+        c->add_option("STUDY", o->file, "Study file (YAML, kind: study)")->check(CLI::ExistingFile);
+        c->add_option("--out", o->out, "Output folder (default run-<study name>[-quick])");
+        c->add_option("--jobs", o->jobs, "Points in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
+        c->add_flag("--quick", o->quick, "The study's quick variant (fewer speeds, shorter record; CI)");
+        c->add_flag("--json", o->json, "JSON summary on stdout");
+        c->add_flag("--plots,!--no-plots", o->plots, "PNG plots with scripts/*.py (default on; --no-plots: no Python needed)");
+        c->callback([o] { runStudy(*o); });
+    }
+}
+
+}  // namespace whirl::app

@@ -1,0 +1,317 @@
+#include "study.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "whirl/conventions.hpp"
+#include "whirl/error.hpp"
+#include "whirl/io.hpp"
+#include "whirl/sim/blade.hpp"
+#include "whirl/sim/trim.hpp"
+
+namespace whirl::app {
+
+namespace fs = std::filesystem;
+using schema::Record;
+using schema::Schema;
+
+namespace {
+
+const Schema& speedRangeSchema() {
+    static const Schema s = [] {
+        Schema s("speed range", "Flight speeds FROM, FROM + STEP, ... <= TO, in multiples of the propeller file's V_D.");
+        s.real("from", "x V_D", "First speed").req().positive();
+        s.real("to", "x V_D", "Last speed (included when on the grid)").req().positive();
+        s.real("step", "x V_D", "Step").req().positive();
+        return s;
+    }();
+    return s;
+}
+
+const Schema& pulseSchema() {
+    static const Schema s = [] {
+        Schema s("pulse", "Hub pulse of the identification (thesis Table 3.3, SPEC §4; identify/identify.hpp).");
+        s.choice("shape", {"raised_cosine", "gaussian"}, "Pulse shape").def("raised_cosine");
+        s.real("f_max", "Hz", "Band covered by the TM; the raised cosine is 1/f_max wide").def(30.0).positive();
+        s.real("amplitude", "m | rad", "Pulse amplitude").def(5e-4).positive();
+        s.integer("samples_per_width", "Output samples per pulse width, also the largest integrator step (thesis: 402 "
+                                       "fixed steps; 50 change H by ~1e-4)")
+            .def(50.0)
+            .atLeast(8)
+            .atMost(100000);
+        s.integer("record_widths", "Record length in pulse widths").def(50.0).atLeast(2).atMost(1000);
+        return s;
+    }();
+    return s;
+}
+
+const Schema& simulationSchema() {
+    static const Schema s = [] {
+        Schema s("simulation", "Simbody propeller settings shared by the cases (sim/propeller_sim.hpp).");
+        s.real("rho", "kg/m^3", "Air density; default: the propeller file's operating.rho").nonNegative();
+        s.real("accuracy", "-", "RK-Merson accuracy").def(1e-6).positive().atMost(1e-2);
+        s.integer("n_modes", "Blade modes of modal blades (thesis: 3)").def(3.0).atLeast(1).atMost(30);
+        s.integer("n_segments", "Segments of chain blades").def(12.0).atLeast(2).atMost(100);
+        s.boolean("unsteady_lift", "Jones two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)").def(false);
+        s.choice("linearity", {"none", "one", "all"},
+                 "Half-amplitude theta pulse and the relative H change: at no speed, at the speed nearest V_D, at all")
+            .def("one");
+        return s;
+    }();
+    return s;
+}
+
+const Schema& caseSchema() {
+    static const Schema s = [] {
+        Schema s("case", "One TM set: a blade variant with its scales (thesis §3.3).");
+        s.text("name", "Name: TM file stem and key in the flutter-speed table (letters, digits, _ and -)").req();
+        s.text("label", "Label in tables and plots; default: the name");
+        s.choice("blades", {"rigid", "modal", "chain"}, "Blade representation").req();
+        s.integer("n_modes", "Blade modes (modal blades); default: simulation.n_modes").atLeast(1).atMost(30);
+        s.real("k_scale", "-", "Blade stiffness scale").def(1.0).positive();
+        s.real("m_scale", "-", "Blade mass scale (propeller polar inertia kept, thesis §3.1.2)").def(1.0).positive();
+        s.real("cd_min", "-", "Profile drag coefficient instead of the propeller file's aero.cd_min").nonNegative();
+        s.real("thesis", "m/s", "Thesis Table 3.4 flutter speed of this case (for the comparison table)").positive();
+        s.boolean("thesis_stable", "The thesis found this case stable up to 1.4 V_D").def(false);
+        s.boolean("quick", "Part of `whirl run --quick`").def(false);
+        return s;
+    }();
+    return s;
+}
+
+const Schema& flutterSchema() {
+    static const Schema s = [] {
+        Schema s("study flutter", "Flutter analyses on the structure file: HR reference and one analysis per case (TM with "
+                                  "the propeller mass removed, I_p,add of the structure file's attachment as a gyroscopic matrix).");
+        s.choice("method", {"g", "pk"}, "Flutter method").def("g");
+        s.boolean("hr", "Also the structure file's own (Houbolt-Reed) propeller model").def(true);
+        s.real("thesis_hr", "m/s", "Thesis HR flutter speed (Table 3.4)").positive();
+        s.real("v_min", "m/s", "Lowest airspeed; default: the structure file's flutter.v_min").positive();
+        s.real("v_max", "m/s", "Highest airspeed; default: the structure file's flutter.v_max").positive();
+        s.integer("n_speeds", "Airspeeds; default: the structure file's flutter.n_speeds").atLeast(2).atMost(100000);
+        return s;
+    }();
+    return s;
+}
+
+const Schema& mapAtSchema() {
+    static const Schema s = [] {
+        Schema s("map at", "Stability maps of one analysis (hr or a case name) at the given airspeeds.");
+        s.text("case", "hr or a case name").req();
+        s.reals("v", "m/s", "Airspeeds").req();
+        s.boolean("quick", "Part of `whirl run --quick`").def(false);
+        return s;
+    }();
+    return s;
+}
+
+const Schema& mapsSchema() {
+    static const Schema s = [] {
+        Schema s("maps", "Whirl stability maps (thesis Fig. 3.7, 3.9) over two structural parameters of the structure file.");
+        s.text("grid", "Grid as `whirl map --grid`, e.g. \"omega_theta=40:100:13,omega_psi=40:100:13\"").req();
+        s.objects("at", mapAtSchema(), "Which analyses at which speeds").req();
+        return s;
+    }();
+    return s;
+}
+
+const Schema& quickSchema() {
+    static const Schema s = [] {
+        Schema s("quick", "The reduced study of `whirl run --quick` (CI): fewer speeds, a shorter record, a coarse map.");
+        s.reals("speeds", "x V_D", "Speeds").req();
+        s.integer("record_widths", "Record length in pulse widths").def(20.0).atLeast(2).atMost(1000);
+        s.integer("samples_per_width", "Samples per pulse width").def(40.0).atLeast(8).atMost(100000);
+        s.integer("n_speeds", "Flutter airspeeds").def(61.0).atLeast(2).atMost(100000);
+        s.text("map_grid", "Map grid").req();
+        return s;
+    }();
+    return s;
+}
+
+bool validName(const std::string& n) {
+    if (n.empty()) return false;
+    for (char c : n)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    return true;
+}
+
+std::string resolve(const std::string& file, const std::string& p) {
+    const fs::path q(p);
+    return q.is_absolute() ? p : (fs::path(file).parent_path() / q).lexically_normal().string();
+}
+
+std::vector<double> rangeSpeeds(const Record& r, double v_dive) {
+    const double a = r.real("from"), b = r.real("to"), st = r.real("step");
+    if (b < a) r.fail("to", "must be >= from", fmt::format("{:g}", b));
+    const int n = static_cast<int>(std::floor((b - a) / st + 1e-9));
+    std::vector<double> v;
+    for (int i = 0; i <= n; ++i) v.push_back((a + i * st) * v_dive);
+    return v;
+}
+
+}  // namespace
+
+const schema::Schema& studyFileSchema() {
+    static const Schema s = [] {
+        Schema s("study file", "A study (`kind: study`), e.g. models/study-2dof.yaml: the TM sets `whirl sweep` identifies and "
+                               "the flutter analyses, maps and report of `whirl run`.");
+        s.choice("kind", {"study"}, "File kind").req();
+        s.text("name", "Short name of the study").req();
+        s.text("description", "Free text").def("");
+        s.text("propeller_file", "The propeller model file (`kind: propeller`), relative to this file").req();
+        s.text("structure_file", "The modal model file (`kind: modal`) of the flutter analyses, relative to this file; its "
+                                 "first propeller attachment gives the hub modes and I_p,add");
+        s.choice("trim", {"windmill", "power", "tq"}, "Trim law of every case").def("windmill");
+        s.object("speeds", speedRangeSchema(), "TM speeds (default 0.2 .. 1.4 V_D in 0.05 V_D, SPEC §4)");
+        s.object("pulse", pulseSchema(), "Pulse");
+        s.object("simulation", simulationSchema(), "Simulation settings");
+        s.objects("cases", caseSchema(), "The TM sets").req();
+        s.object("flutter", flutterSchema(), "Flutter analyses (whirl run)");
+        s.object("maps", mapsSchema(), "Stability maps (whirl run)");
+        s.object("quick", quickSchema(), "The --quick variant (whirl run)");
+        return s;
+    }();
+    return s;
+}
+
+Study loadStudy(const std::string& path) {
+    const Record r = Record::parseFile(path, studyFileSchema());
+    Study st;
+    st.file = path;
+    st.text = r.sourceText();
+    st.hash = hashText(st.text);
+    st.name = r.text("name");
+    st.description = r.text("description");
+    st.propeller_file = resolve(path, r.text("propeller_file"));
+    if (!fs::exists(st.propeller_file)) r.fail("propeller_file", "the file does not exist", st.propeller_file);
+    sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
+    if (r.has("structure_file")) {
+        st.structure_file = resolve(path, r.text("structure_file"));
+        if (!fs::exists(st.structure_file)) r.fail("structure_file", "the file does not exist", st.structure_file);
+    }
+    const double vd = prop.operating.v_dive;
+    std::vector<double> speeds;
+    if (r.has("speeds")) speeds = rangeSpeeds(r.object("speeds"), vd);
+    else
+        for (int i = 0; i <= 24; ++i) speeds.push_back((0.2 + 0.05 * i) * vd);
+
+    const Record pr = r.object("pulse"), sr = r.object("simulation");
+    identify::IdentifySettings set;
+    set.pulse.shape = identify::parsePulseShape(pr.text("shape"));
+    set.pulse.f_max = pr.real("f_max");
+    set.pulse.amplitude = pr.real("amplitude");
+    set.pulse.samples_per_width = pr.integer("samples_per_width");
+    set.pulse.record_widths = pr.integer("record_widths");
+    set.sim.rho = sr.has("rho") ? sr.real("rho") : prop.operating.rho;
+    set.sim.accuracy = sr.real("accuracy");
+    set.sim.n_modes = sr.integer("n_modes");
+    set.sim.n_segments = sr.integer("n_segments");
+    set.sim.unsteady_lift = sr.boolean("unsteady_lift");
+    const identify::LinearityCheck lin = identify::parseLinearityCheck(sr.text("linearity"));
+    const std::string trim = r.text("trim");
+
+    const std::vector<Record> cases = r.objects("cases");
+    if (cases.empty()) r.fail("cases", "give at least one case");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Record& c = cases[i];
+        StudyCase sc;
+        sc.name = c.text("name");
+        if (!validName(sc.name)) c.fail("name", "letters, digits, '_' and '-' only", sc.name);
+        if (sc.name == "hr") c.fail("name", "'hr' is the name of the Houbolt-Reed reference", sc.name);
+        if (!names.insert(sc.name).second) c.fail("name", "two cases have this name", sc.name);
+        sc.label = c.has("label") ? c.text("label") : sc.name;
+        sc.line = c.line();
+        sc.quick = c.boolean("quick");
+        if (c.has("thesis")) sc.thesis_v = c.real("thesis");
+        if (c.boolean("thesis_stable")) {
+            if (c.has("thesis")) c.fail("thesis_stable", "give either thesis (a flutter speed) or thesis_stable");
+            sc.thesis_v = NAN;
+        }
+        identify::ConfigSpec& cf = sc.config;
+        cf.name = sc.name;
+        cf.model_file = st.propeller_file;
+        cf.prop = prop;
+        cf.prop.blade.k_scale = c.real("k_scale");
+        cf.prop.blade.m_scale = c.real("m_scale");
+        if (c.has("cd_min")) cf.prop.aero.cd_min = c.real("cd_min");
+        cf.set = set;
+        const std::string b = c.text("blades");
+        cf.set.sim.blades = b == "rigid" ? sim::BladeModel::Rigid : b == "modal" ? sim::BladeModel::Modal : sim::BladeModel::Chain;
+        if (c.has("n_modes")) {
+            if (b != "modal") c.fail("n_modes", "only for modal blades", b);
+            cf.set.sim.n_modes = c.integer("n_modes");
+        }
+        cf.trim = trim;
+        cf.v = speeds;
+        cf.linearity = lin;
+        st.cases.push_back(sc);
+    }
+
+    const Record fr = r.object("flutter");
+    st.method = fr.text("method");
+    st.hr = fr.boolean("hr");
+    if (fr.has("thesis_hr")) st.thesis_hr = fr.real("thesis_hr");
+    st.v_min = fr.has("v_min") ? fr.real("v_min") : 0.0;
+    st.v_max = fr.has("v_max") ? fr.real("v_max") : 0.0;
+    st.n_speeds = fr.has("n_speeds") ? fr.integer("n_speeds") : 0;
+    if (st.v_min > 0 && st.v_max > 0 && !(st.v_max > st.v_min)) fr.fail("v_max", "must be > v_min", fmt::format("{:g}", st.v_max));
+
+    if (r.has("maps")) {
+        const Record mr = r.object("maps");
+        st.map_grid = mr.text("grid");
+        const std::vector<Record> at = mr.objects("at");
+        for (std::size_t i = 0; i < at.size(); ++i) {
+            StudyMap m;
+            m.name = at[i].text("case");
+            if (m.name != "hr" && !names.count(m.name)) at[i].fail("case", "not hr nor a case name", m.name);
+            if (m.name == "hr" && !st.hr) at[i].fail("case", "the HR analysis is off (flutter.hr: false)", m.name);
+            m.v = at[i].reals("v");
+            if (m.v.empty()) at[i].fail("v", "give at least one airspeed");
+            for (std::size_t k = 0; k < m.v.size(); ++k)
+                if (!(m.v[k] > 0)) at[i].failItem("v", k, "airspeeds must be > 0 m/s", fmt::format("{:g}", m.v[k]));
+            m.quick = at[i].boolean("quick");
+            st.maps.push_back(m);
+        }
+    }
+    if ((st.hr || !st.maps.empty()) && st.structure_file.empty())
+        r.fail("structure_file", "the flutter analyses and maps need a structure file");
+
+    if (r.has("quick")) {
+        const Record q = r.object("quick");
+        const std::vector<double> qv = q.reals("speeds");
+        for (std::size_t k = 0; k < qv.size(); ++k) {
+            if (!(qv[k] > 0)) q.failItem("speeds", k, "speeds must be > 0 (x V_D)", fmt::format("{:g}", qv[k]));
+            if (k > 0 && !(qv[k] > qv[k - 1])) q.failItem("speeds", k, "speeds must increase", fmt::format("{:g}", qv[k]));
+            st.quick_v.push_back(qv[k] * vd);
+        }
+        st.quick_record_widths = q.integer("record_widths");
+        st.quick_samples_per_width = q.integer("samples_per_width");
+        st.quick_n_speeds = q.integer("n_speeds");
+        st.quick_map_grid = q.text("map_grid");
+    }
+    return st;
+}
+
+std::vector<identify::ConfigSpec> studyConfigs(const Study& s, bool quick) {
+    if (quick && s.quick_v.empty()) throw InputError(s.file, 0, "quick", "the study has no quick section (needed by --quick)");
+    std::vector<identify::ConfigSpec> out;
+    for (const auto& c : s.cases) {
+        if (quick && !c.quick) continue;
+        identify::ConfigSpec cf = c.config;
+        if (quick) {
+            cf.v = s.quick_v;
+            cf.set.pulse.record_widths = s.quick_record_widths;
+            cf.set.pulse.samples_per_width = s.quick_samples_per_width;
+        }
+        out.push_back(cf);
+    }
+    if (out.empty()) throw InputError(s.file, 0, "cases", "no case is marked quick: true (needed by --quick)");
+    return out;
+}
+
+}  // namespace whirl::app

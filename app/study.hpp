@@ -1,0 +1,60 @@
+// Study files (`kind: study`, YAML; issue 4 `whirl sweep`, issue 6 `whirl run`): which TM sets to identify
+// (one propeller file, a trim law, speeds, pulse and simulation settings, cases = blade variants and scales)
+// and, for `whirl run`, the flutter analyses on a modal model file (HR reference and one analysis per TM set),
+// the stability maps and the thesis' reference values. Declared once with the schema layer
+// (docs/model-files.md); every error names the file, the line and the key.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "whirl/identify/tm_set.hpp"
+#include "whirl/schema.hpp"
+
+namespace whirl::app {
+
+const schema::Schema& studyFileSchema();
+
+struct StudyCase {
+    std::string name;                 // TM file stem, key of the flutter-speed table
+    std::string label;                // for tables and plots
+    identify::ConfigSpec config;      // the TM set
+    std::optional<double> thesis_v;   // thesis Table 3.4 flutter speed (m/s); absent: none; NaN: stable
+    bool quick = false;               // part of --quick
+    int line = 0;                     // line of the case in the study file
+};
+
+struct StudyMap {
+    std::string name;                 // "hr" or a case name
+    std::vector<double> v;            // m/s
+    bool quick = false;
+};
+
+struct Study {
+    std::string file, text, hash, name, description;
+    std::string propeller_file, structure_file;  // resolved paths
+    std::vector<StudyCase> cases;
+    // flutter
+    std::string method = "g";
+    bool hr = true;                   // HR reference (the structure file's own propeller attachment)
+    std::optional<double> thesis_hr;  // thesis HR flutter speed
+    double v_min = 0, v_max = 0;      // flutter speeds (m/s)
+    int n_speeds = 0;
+    std::string map_grid;             // e.g. "omega_theta=40:90:21,omega_psi=40:90:21"
+    std::vector<StudyMap> maps;
+    // quick variant (CI): fewer speeds and a shorter record
+    std::vector<double> quick_v;      // m/s
+    int quick_record_widths = 0;
+    int quick_samples_per_width = 0;
+    std::string quick_map_grid;
+    int quick_n_speeds = 0;
+};
+
+// Parse and validate (speeds in multiples of V_D become m/s with the propeller file's V_D).
+Study loadStudy(const std::string& path);
+
+// The study's configurations (the quick variant: only the cases marked quick, with quick speeds/record).
+std::vector<identify::ConfigSpec> studyConfigs(const Study& s, bool quick);
+
+}  // namespace whirl::app

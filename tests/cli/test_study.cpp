@@ -1,0 +1,288 @@
+// Study commands (issues 4 and 6), run as a user would run them:
+//   * `whirl sweep`: a sweep killed (SIGKILL) in the middle leaves no corrupt file; the rerun reuses every
+//     finished point and recomputes only the rest; the TM files equal those of an uninterrupted run bit for
+//     bit (same H checksum, byte-identical HDF5 files), whatever --jobs;
+//   * bad study files: FILE:LINE: key messages and exit 2;
+//   * `whirl run --quick` end to end: every listed output exists, and its numbers satisfy invariants that
+//     hold whatever the propeller (mass removal equals the structure's propeller mass; the rigid TM's
+//     low-frequency limit equals the quasi-static stiffness; a second run reuses every TM point).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kWhirl = WHIRL_EXE;
+const std::string kSource = WHIRL_SOURCE_DIR;
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class TempDir {
+public:
+    TempDir() {
+        std::string tmpl = (fs::temp_directory_path() / "whirl-study-XXXXXX").string();
+        std::vector<char> buf(tmpl.begin(), tmpl.end());
+        buf.push_back('\0');
+        if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
+        path_ = buf.data();
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+pid_t spawnWhirl(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(kWhirl.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, kWhirl.c_str(), &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    return rc == 0 ? pid : -1;
+}
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+Result runWhirl(const std::vector<std::string>& args, const fs::path& dir) {
+    const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
+    Result r;
+    const pid_t pid = spawnWhirl(args, o, e);
+    if (pid < 0) return r;
+    int st = 0;
+    waitpid(pid, &st, 0);
+    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    r.out = readFile(o);
+    r.err = readFile(e);
+    return r;
+}
+
+// A small study: modal blades (points take ~0.3 s each, so a kill lands mid-sweep), 2 cases x 4 speeds.
+std::string smallStudy() {
+    return "kind: study\n"
+           "name: small\n"
+           "propeller_file: " + kSource + "/models/propeller.yaml\n"
+           "trim: windmill\n"
+           "speeds: {from: 0.6, to: 1.2, step: 0.2}\n"
+           "pulse: {record_widths: 12, samples_per_width: 30}\n"
+           "simulation: {linearity: none}\n"
+           "cases:\n"
+           "  - {name: rigid, blades: rigid}\n"
+           "  - {name: modal, blades: modal, k_scale: 2}\n"
+           "flutter: {hr: false}\n";
+}
+
+json tmInfo(const fs::path& f, const fs::path& dir) {
+    const Result r = runWhirl({"tm", "info", f.string()}, dir);
+    EXPECT_EQ(r.code, 0) << f << "\n" << r.err;
+    return r.code == 0 ? json::parse(r.out) : json();
+}
+
+}  // namespace
+
+TEST(Sweep, KilledSweepResumesWithoutRecomputingAndGivesBitIdenticalTms) {
+    TempDir tmp;
+    const fs::path study = tmp.path() / "small.yaml";
+    std::ofstream(study) << smallStudy();
+    // reference: uninterrupted, one job
+    const fs::path ref = tmp.path() / "ref";
+    const Result a = runWhirl({"sweep", study.string(), "--out", ref.string(), "--jobs", "1", "--json"}, tmp.path());
+    ASSERT_EQ(a.code, 0) << a.err;
+    const json ja = json::parse(a.out);
+    EXPECT_EQ(ja["points_computed"].get<int>(), 8);
+    EXPECT_EQ(ja["points_reused"].get<int>(), 0);
+
+    // killed: start with two jobs, SIGKILL once at least one point is done (but not all)
+    const fs::path run = tmp.path() / "run";
+    const pid_t pid = spawnWhirl({"sweep", study.string(), "--out", run.string(), "--jobs", "2"}, tmp.path() / "k.out",
+                                 tmp.path() / "k.err");
+    ASSERT_GT(pid, 0);
+    std::size_t done_before = 0;
+    for (int i = 0; i < 6000; ++i) {  // up to 60 s
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::error_code ec;
+        done_before = 0;
+        if (fs::exists(run / "points", ec))
+            for (const auto& e : fs::recursive_directory_iterator(run / "points", ec))
+                if (e.path().extension() == ".h5") ++done_before;
+        if (done_before >= 3) break;
+    }
+    kill(pid, SIGKILL);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(WIFSIGNALED(st)) << "the sweep finished before it could be killed; make the study slower";
+    ASSERT_GE(done_before, 3u);
+    // every finished point file (*.h5) is valid: the writers are atomic; temporaries may be left
+    std::size_t valid = 0;
+    for (const auto& e : fs::recursive_directory_iterator(run / "points"))
+        if (e.path().extension() == ".h5") {
+            tmInfo(e.path(), tmp.path());
+            ++valid;
+        }
+    ASSERT_GE(valid, done_before);
+    ASSERT_LT(valid, 8u) << "all points were done before the kill";
+    const json manifest = json::parse(readFile(run / "manifest.json"));  // valid JSON (atomic rewrite)
+    EXPECT_EQ(manifest["format"], "whirl-sweep-manifest");
+
+    // resume with a different job count: the finished points are reused, only the rest is computed
+    const Result b = runWhirl({"sweep", study.string(), "--out", run.string(), "--jobs", "1", "--json"}, tmp.path());
+    ASSERT_EQ(b.code, 0) << b.err;
+    const json jb = json::parse(b.out);
+    EXPECT_EQ(jb["points_reused"].get<std::size_t>(), valid);
+    EXPECT_EQ(jb["points_computed"].get<std::size_t>(), 8 - valid);
+    for (const auto& e : fs::recursive_directory_iterator(run))
+        EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "temporary left: " << e.path();
+    // bit-identical TM files
+    for (const char* name : {"rigid.h5", "modal.h5"}) {
+        const json ia = tmInfo(ref / name, tmp.path()), ib = tmInfo(run / name, tmp.path());
+        EXPECT_EQ(ia["H_checksum"], ib["H_checksum"]) << name;
+        EXPECT_EQ(readFile(ref / name), readFile(run / name)) << name << ": the HDF5 files differ byte-wise";
+    }
+    // a third run computes nothing
+    const Result c = runWhirl({"sweep", study.string(), "--out", run.string(), "--json"}, tmp.path());
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_EQ(json::parse(c.out)["points_computed"].get<int>(), 0);
+}
+
+TEST(Sweep, BadStudyFilesNameFileLineAndKey) {
+    TempDir tmp;
+    struct Case {
+        std::string text, key;
+        int line;
+    };
+    const std::string head = "kind: study\nname: bad\npropeller_file: " + kSource + "/models/propeller.yaml\n";
+    const std::vector<Case> cases = {
+        {head + "cases:\n  - {name: a, blades: wooden}\n", "cases[0].blades", 5},
+        {head + "cases:\n  - {name: a, blades: rigid, k_scale: -1}\n", "cases[0].k_scale", 5},
+        {head + "cases:\n  - {name: a, blades: rigid}\n  - {name: a, blades: modal}\n", "cases[1].name", 6},
+        {head + "colour: red\ncases:\n  - {name: a, blades: rigid}\n", "colour", 4},
+        {head + "speeds: {from: 1.0, to: 0.5, step: 0.1}\ncases:\n  - {name: a, blades: rigid}\n", "speeds.to", 4},
+        {head + "cases:\n  - {name: a, blades: rigid}\nmaps: {grid: \"k_theta=1:2:3,k_psi=1:2:3\", at: [{case: b, v: [100]}]}\n"
+                "structure_file: " + kSource + "/models/2dof.yaml\n",
+         "maps.at[0].case", 6},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const fs::path f = tmp.path() / ("bad" + std::to_string(i) + ".yaml");
+        std::ofstream(f) << cases[i].text;
+        const Result r = runWhirl({"sweep", f.string(), "--out", (tmp.path() / "o").string()}, tmp.path());
+        EXPECT_EQ(r.code, 2) << cases[i].text << r.err;
+        EXPECT_NE(r.err.find(f.string() + ":" + std::to_string(cases[i].line) + ":"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("'" + cases[i].key + "'"), std::string::npos) << r.err;
+    }
+}
+
+namespace {
+// CSV of `whirl tm export`: rows f, then re/im of the 36 entries (row-major, load i, DOF j)
+std::vector<std::vector<double>> readExport(const fs::path& f) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream in(readFile(f));
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'f') continue;
+        std::vector<double> r;
+        std::istringstream ls(line);
+        std::string cell;
+        while (std::getline(ls, cell, ',')) r.push_back(std::stod(cell));
+        rows.push_back(r);
+    }
+    return rows;
+}
+}  // namespace
+
+TEST(Run, QuickStudyEndToEnd) {
+    TempDir tmp;
+    const fs::path out = tmp.path() / "run";
+    const Result a = runWhirl({"run", "--quick", "--out", out.string(), "--json"}, tmp.path());
+    ASSERT_EQ(a.code, 0) << a.err;
+    const json s = json::parse(a.out);
+    for (const char* k : {"hr", "tm_rigid", "tm_k1"}) EXPECT_TRUE(s["flutter_speeds"].contains(k)) << k;
+    for (const char* f : {"report.md", "summary.json", "flutter_speeds.csv", "tm/tm_rigid.h5", "tm/tm_rigid_nomass.h5", "tm/tm_k1.h5",
+                          "tm/tm_k1_nomass.h5", "tm/manifest.json", "flutter/hr/flutter.json", "flutter/hr/model.yaml",
+                          "flutter/tm_rigid/flutter.json", "flutter/tm_k1/vgf.h5", "maps/tm_rigid_V142.0/map.json"})
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    const std::string report = readFile(out / "report.md");
+    EXPECT_NE(report.find("| TM rigid |"), std::string::npos);
+    EXPECT_NE(report.find("138.22"), std::string::npos) << "the thesis values stand beside ours";
+
+    // HR: the run's generated model gives the flutter speed of the structure file analysed directly
+    const Result hr = runWhirl({"flutter", (kSource + "/models/2dof.yaml").c_str(), "--out", (tmp.path() / "hr").string(), "--json"},
+                               tmp.path());
+    ASSERT_EQ(hr.code, 0) << hr.err;
+    const double v_hr = json::parse(hr.out)["flutter_points"][0]["v_m_s"].get<double>();
+    ASSERT_TRUE(s["flutter_speeds"]["hr"].is_number());
+    EXPECT_NEAR(s["flutter_speeds"]["hr"].get<double>(), v_hr, 0.005 * v_hr) << "different speed grids only";
+
+    // mass removal: H - H_nomass = diag(m, m, m, Ip, It, It) omega^2 with the propeller's own mass properties
+    const Result d = runWhirl({"describe", (kSource + "/models/propeller.yaml").c_str(), "--json"}, tmp.path());
+    ASSERT_EQ(d.code, 0) << d.err;
+    const json dj = json::parse(d.out);
+    ASSERT_EQ(runWhirl({"tm", "export", (out / "tm/tm_k1.h5").string(), "--csv", (tmp.path() / "a").string()}, tmp.path()).code, 0);
+    ASSERT_EQ(runWhirl({"tm", "export", (out / "tm/tm_k1_nomass.h5").string(), "--csv", (tmp.path() / "b").string()}, tmp.path()).code, 0);
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(tmp.path() / "a")) {
+        const auto A = readExport(e.path()), B = readExport(tmp.path() / "b" / e.path().filename());
+        ASSERT_EQ(A.size(), B.size());
+        for (std::size_t k = 1; k < A.size(); ++k) {
+            const double w2 = std::pow(2 * M_PI * A[k][0], 2);
+            auto re = [](const std::vector<double>& r, int i, int j) { return r[1 + 2 * (6 * i + j)]; };
+            EXPECT_NEAR((re(A[k], 1, 1) - re(B[k], 1, 1)) / w2, dj["propeller"]["mass_kg"].get<double>(), 1e-9);
+            // transverse inertia at the trim pitch (describe: at the nominal pitch; the blades' pitch moves it slightly)
+            const double It = dj["propeller"]["inertia_P_kg_m2"][1][1].get<double>();
+            EXPECT_NEAR((re(A[k], 4, 4) - re(B[k], 4, 4)) / w2, It, 0.02 * It);
+            EXPECT_NEAR((re(A[k], 4, 4) - re(B[k], 4, 4)) / w2, (re(A[1], 4, 4) - re(B[1], 4, 4)) / std::pow(2 * M_PI * A[1][0], 2), 1e-9)
+                << "one inertia at all frequencies";
+            EXPECT_NEAR(re(A[k], 4, 5), re(B[k], 4, 5), 1e-9) << "the gyroscopic terms stay";
+        }
+        ++files;
+    }
+    EXPECT_EQ(files, 4u);  // one CSV per quick speed
+
+    // quality invariants: rigid TM zero-frequency limit = quasi-static stiffness; responses died out
+    for (const auto& q : s["tm_quality"]) {
+        EXPECT_LT(q["end_residual_max"].get<double>(), 0.02) << q;
+        if (q["case"] == "tm_rigid") {
+            EXPECT_LT(q["low_frequency_error_max"].get<double>(), 0.02) << q;
+        }
+    }
+    // cached: a second run reuses every TM point
+    const Result b = runWhirl({"run", "--quick", "--out", out.string(), "--json", "--no-plots"}, tmp.path());
+    ASSERT_EQ(b.code, 0) << b.err;
+    for (const auto& q : json::parse(b.out)["tm_quality"]) EXPECT_EQ(q["computed"].get<int>(), 0) << q;
+}
