@@ -26,7 +26,7 @@ BladeModel parseBlades(const std::string& s) {
     throw InputError("command line", 0, "--blades", "must be one of rigid|modal|chain", s);
 }
 
-ordered_json pointJson(const TrimPoint& tp) {
+ordered_json pointJson(const TrimPoint& tp, Inflow inflow) {
     const SteadyState& s = tp.steady;
     ordered_json j;
     j["v_m_s"] = tp.v;
@@ -45,11 +45,14 @@ ordered_json pointJson(const TrimPoint& tp) {
     j["newton_iterations"] = s.iterations;
     j["newton_residual"] = s.residual;
     j["steady_evaluations"] = tp.evaluations;
+    j["inflow"] = toString(inflow);
+    j["mean_axial_induction"] = s.mean_axial_induction;  // annulus-area-weighted mean of v_i / V (0 without inflow)
+    j["mean_induced_velocity_m_s"] = s.mean_induced_velocity;
     return j;
 }
 
 struct Common {
-    std::string file, blades = "modal", trim;
+    std::string file, blades = "modal", trim, inflow = "none";
     std::vector<double> v;
     std::string v_range;
     int modes = 3, segments = 12;
@@ -66,6 +69,7 @@ void addCommon(CLI::App* c, Common& o, bool trim_required) {
     c->add_option("--blades", o.blades, "Blade model: rigid | modal | chain");
     c->add_option("--segments", o.segments, "Segments of the chain blade")->check(CLI::Range(2, 100));
     c->add_option("--modes", o.modes, "Blade modes of the modal blade")->check(CLI::Range(1, 30));
+    c->add_option("--inflow", o.inflow, "Axial inflow: none (thesis strips) | momentum (annulus BEM, frozen in the time runs)");
     c->add_option("--accuracy", o.accuracy, "RK-Merson integration accuracy")->check(CLI::Range(1e-14, 1e-2));
     o.rho_opt = c->add_option("--rho", o.rho, "Air density (kg/m^3); default: operating.rho of the file");
     c->add_flag("--json", o.json, "JSON summary on stdout");
@@ -77,6 +81,7 @@ SimSettings settingsOf(const Common& o, const PropellerDefinition& p) {
     set.n_modes = o.modes;
     set.n_segments = o.segments;
     set.accuracy = o.accuracy;
+    set.inflow = parseInflow(o.inflow);
     set.rho = o.rho_opt->count() ? o.rho : p.operating.rho;
     if (!(set.rho >= 0)) throw InputError("command line", 0, "--rho", "air density must be >= 0", fmt::format("{:g}", set.rho));
     return set;
@@ -95,16 +100,18 @@ void runTrim(const Common& o) {
         set.pitch_075 = pitch_guess;
         const TrimPoint tp = trimPropeller(p, set, law, p.operating, vs[i]);
         pitch_guess = tp.pitch_075;
-        pts.push_back(pointJson(tp));
+        pts.push_back(pointJson(tp, set.inflow));
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         spdlog::info("[{}/{}] V = {:.2f} m/s: pitch {:.3f} deg, T {:.1f} N, Q {:.2f} N m, P {:.1f} kW (ETA {:.0f} s)", i + 1,
                      vs.size(), tp.v, tp.pitch_075 * kRadToDeg, tp.steady.thrust, tp.steady.torque, tp.steady.power / 1e3,
                      el / (i + 1) * (vs.size() - i - 1));
         if (!o.json)
             std::cout << fmt::format("V {:8.3f} m/s  pitch {:8.4f} deg  T {:10.2f} N  Q {:10.3f} N m  P {:10.1f} W  CT {:.4f}  "
-                                     "CP {:.4f}  J {:.3f}  max|CL| {:.3f}{}\n",
+                                     "CP {:.4f}  J {:.3f}  max|CL| {:.3f}{}{}\n",
                                      tp.v, tp.pitch_075 * kRadToDeg, tp.steady.thrust, tp.steady.torque, tp.steady.power, tp.ct,
-                                     tp.cp, tp.j, tp.steady.max_abs_cl, tp.steady.stalled ? "  STALLED" : "");
+                                     tp.cp, tp.j, tp.steady.max_abs_cl,
+                                     set.inflow == Inflow::Momentum ? fmt::format("  a {:.4f}", tp.steady.mean_axial_induction) : "",
+                                     tp.steady.stalled ? "  STALLED" : "");
     }
     if (o.json) {
         ordered_json out;
@@ -178,9 +185,10 @@ void runSimulate(const Common& o, double v, const std::string& motion, double t_
     std::ostringstream csv;
     csv << "# whirl simulate " << version() << "\n";
     csv << "# model: " << o.file << " (hash " << hashText(p.text) << ")\n";
-    csv << fmt::format("# blades: {}, modes: {}, V = {:.6g} m/s, rho = {:.6g} kg/m^3, pitch_075 = {:.6f} deg, trim: {}\n",
+    csv << fmt::format("# blades: {}, modes: {}, V = {:.6g} m/s, rho = {:.6g} kg/m^3, pitch_075 = {:.6f} deg, trim: {}, "
+                       "inflow: {}\n",
                        toString(set.blades), set.blades == BladeModel::Rigid ? 0 : set.n_modes, v, set.rho,
-                       set.pitch_075 * kRadToDeg, o.trim.empty() ? "none" : o.trim);
+                       set.pitch_075 * kRadToDeg, o.trim.empty() ? "none" : o.trim, toString(set.inflow));
     csv << "# hub motion: " << (motion.empty() ? "none" : motion) << "; integrator: RK-Merson, accuracy " << set.accuracy << "\n";
     csv << "# frame: loads by the propeller on the hub (carrier frame, P), moments about the hub centre; rotation "
         << toString(p.rotation) << "\n";
@@ -201,6 +209,8 @@ void runSimulate(const Common& o, double v, const std::string& motion, double t_
         j["samples"] = samples.size();
         j["pitch_075_deg"] = set.pitch_075 * kRadToDeg;
         j["steady"] = {{"thrust_n", ss.thrust}, {"torque_nm", ss.torque}, {"power_w", ss.power}};
+        j["inflow"] = toString(set.inflow);
+        j["mean_axial_induction"] = ss.mean_axial_induction;
         j["wall_s"] = wall;
         printJson(j);
     }

@@ -9,3 +9,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_flutter.cpp AND TARGET whirl_flutter
   add_executable(bench_flutter bench_flutter.cpp)
   target_link_libraries(bench_flutter PRIVATE whirl_flutter benchmark::benchmark)
 endif()
+add_executable(bench_identify bench_identify.cpp)
+target_link_libraries(bench_identify PRIVATE whirl_identify benchmark::benchmark)
+target_compile_definitions(bench_identify PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,7 +17,7 @@ endfunction()
 
 whirl_add_test(test_common whirl_common test_schema.cpp)
 whirl_add_test(test_beam whirl_sim test_beam_statics.cpp test_beam_frequencies.cpp test_rotating_beam.cpp test_propeller_model.cpp)
-whirl_add_test(test_sim whirl_sim test_propeller_sim.cpp test_trim.cpp test_unsteady_lift.cpp)
+whirl_add_test(test_sim whirl_sim test_propeller_sim.cpp test_trim.cpp test_unsteady_lift.cpp test_bem_inflow.cpp)
 whirl_add_test(test_chain whirl_sim TIMEOUT 600 test_chain_blade.cpp)
 whirl_add_test(test_identify whirl_identify test_identify.cpp test_tm_ops.cpp)
 whirl_add_test(test_identify_quality whirl_identify TIMEOUT 900 test_identify_quality.cpp)

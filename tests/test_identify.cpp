@@ -90,6 +90,31 @@ TEST(Identify, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
     }
 }
 
+// Thesis §3.1.2: m_scale scales the blade mass while the rotor's polar inertia stays nominal (keep_polar_inertia):
+// the rigid rotor in vacuum then shows the scaled mass (+M w^2) and the NOMINAL gyroscopic coupling i w Ip Omega.
+TEST(Identify, MassScaleKeepsThePolarInertiaOfTheGyroscopicTerms) {
+    PropellerDefinition p = reference();
+    const double pitch = 30 * kDegToRad;
+    double m1, Ip1, It1;
+    rigidProps(p, pitch, m1, Ip1, It1);
+    p.blade.m_scale = 2.0;
+    ASSERT_TRUE(p.keep_polar_inertia);
+    double m2, Ip2, It2;
+    rigidProps(p, pitch, m2, Ip2, It2);
+    ASSERT_NEAR(m2, 2 * m1, 1e-9 * m1);
+    IdentifySettings set;
+    set.sim.blades = BladeModel::Rigid;
+    set.sim.rho = 0.0;
+    set.pulse.shape = PulseShape::Gaussian;
+    const PointTM tm = identifyPoint(p, set, 50.0, pitch);
+    const double s = rotationSign(p.rotation), Om = p.omega;
+    for (std::size_t k = 1; k < tm.freq.size(); ++k) {
+        const double w = 2 * kPi * tm.freq[k];
+        EXPECT_NEAR(tm.at(k, 1, 1).real(), m2 * w * w, 1e-4 * m2 * w * w) << tm.freq[k];
+        EXPECT_NEAR(tm.at(k, 5, 4).imag(), w * s * Om * Ip1, 1e-4 * w * Om * Ip1) << "nominal polar inertia, f = " << tm.freq[k];
+    }
+}
+
 namespace {
 // Independent quasi-steady strip theory: mean hub loads (P) of the rigid propeller with the hub tilted by
 // theta about y and moving with lateral velocity vy, averaged over the blade azimuth.

@@ -74,3 +74,30 @@ TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
                 "%.2e\n",
                 a.linearity, a.mirror_error, columnError(a, b, 4, 30.0), err / den, columnError(g, a, 4, 30.0), a.end_residual);
 }
+
+// Issue 4: modal and chain blades give the same TM below 30 Hz within the blade-model tolerance of issue 3
+// (3 %). The chain (12 Gimbal segments, fully non-linear) and the modal blade (rotating Timoshenko FE modes)
+// are independent discretisations of the same blade; with 6 modes the TM columns agree to ~1.6 % of the column
+// maximum (the chain's own discretisation, -0.2 % in the flap frequency, and its non-linear bending-torsion
+// coupling under the steady load make the rest); the thesis' 3 modes lack the torsion mode (mode 4 of this
+// blade) and differ by ~3.6 % in the theta column, which is printed, not asserted.
+TEST(IdentifyQuality, ModalAndChainBladesGiveTheSameTm) {
+    const sim::PropellerDefinition& p = whirl::test::referencePropeller();
+    const double V = 142.0, pitch = 41 * kDegToRad;
+    IdentifySettings chain;
+    chain.sim.blades = sim::BladeModel::Chain;
+    chain.sim.n_segments = 12;
+    chain.pulse.record_widths = 12;  // 0.4 s: 5 Hz resolution below 30 Hz, the blade responses have died out
+    const PointTM c = identifyPoint(p, chain, V, pitch);
+    EXPECT_LT(c.end_residual, 0.02);
+    IdentifySettings modal = chain;
+    modal.sim.blades = sim::BladeModel::Modal;
+    modal.sim.n_modes = 6;
+    const PointTM m6 = identifyPoint(p, modal, V, pitch);
+    modal.sim.n_modes = 3;
+    const PointTM m3 = identifyPoint(p, modal, V, pitch);
+    for (int j : {1, 4}) EXPECT_LT(columnError(m6, c, j, 30.0), 0.03) << "column " << j;
+    std::printf("modal vs chain TM below 30 Hz (of the column maximum): y column %.4f (6 modes) %.4f (3 modes); theta column "
+                "%.4f (6 modes) %.4f (3 modes)\n",
+                columnError(m6, c, 1, 30.0), columnError(m3, c, 1, 30.0), columnError(m6, c, 4, 30.0), columnError(m3, c, 4, 30.0));
+}

@@ -182,6 +182,18 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
         reduce(res.back(), 0.5 * ps.amplitude, half);
         out.linearity = relDiff(half, col[4]);
     }
+    // thesis §3.1.2, keep_polar_inertia: with m_scale the rotor keeps its nominal polar inertia. The Simbody
+    // model carries the scaled blades; the difference dIp (either sign, so not a body) is added here as the
+    // gyroscopic terms of a rigid rotor, My/psi = -i w s Omega dIp, Mz/theta = +i w s Omega dIp (s: rotation sign)
+    // (dIp from the simulated blades themselves: their inertia scales exactly with m_scale)
+    if (prop.keep_polar_inertia && prop.blade.m_scale != 1.0)
+        out.polar_compensation = (1.0 / prop.blade.m_scale - 1.0) * sim.bladesPolarInertia();
+    if (out.polar_compensation != 0.0)
+        for (std::size_t k = 0; k < nf; ++k) {
+            const std::complex<double> g(0.0, 2 * M_PI * out.freq[k] * rotationSign(prop.rotation) * prop.omega * out.polar_compensation);
+            if (!col[4].empty()) col[4][k * 6 + 5] += g;
+            if (!col[5].empty()) col[5][k * 6 + 4] -= g;
+        }
     out.end_residual = peak > 0 ? tail / peak : 0.0;
     if (ss.rho > 0 && ss.blades == sim::BladeModel::Rigid && !ss.unsteady_lift) {
         // low-frequency limit vs the quasi-static tilt stiffness (rigid quasi-steady blades in air only)

@@ -125,6 +125,10 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
     t.gyroscopic_included = true;
     t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
                                        t.V.back(), t.nV()));
+    if (pts.front().polar_compensation != 0.0)
+        t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
+                                           "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",
+                                           p.blade.m_scale, pts.front().polar_compensation));
     t.inputs = c.describe();
     t.model_file = c.model_file;
     t.model_text = p.text;
@@ -175,7 +179,7 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
         append(t.quality_mirror_error, q.quality_mirror_error, q.nV());
         append(t.quality_low_frequency_error, q.quality_low_frequency_error, q.nV());
     }
-    t.operations = {fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(), t.V.back(), t.nV())};
+    t.operations.front() = fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(), t.V.back(), t.nV());
     t.inputs = inputs;
     t.validate("joinSpeeds");
     return t;

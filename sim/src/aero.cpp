@@ -36,4 +36,11 @@ StripForce calcStripForce(const AeroDefinition& aero, double rho, double chord, 
     return out;
 }
 
+double annulusMomentumThrust(double rho, double V, double vi, double r, double dr) {
+    const double area = 2 * kPi * r * dr;
+    if (vi >= kTurbulentWakeInduction * V) return 2 * rho * area * (V + vi) * vi;
+    // Buhl's C_T(a_t) times (1/2) rho V^2 A, written in vi = -a_t V (also valid for V = 0)
+    return -0.5 * rho * area * (8.0 / 9.0 * V * V + 4.0 / 9.0 * V * vi + 14.0 / 9.0 * vi * vi);
+}
+
 }  // namespace whirl::sim

@@ -197,9 +197,10 @@ std::array<double, 3> ChainBlade::tip(const State& s) const {
 
 std::vector<StripState> ChainBlade::strips(const State& s) const {
     std::vector<StripState> out;
+    const SimTK::Vec3 x_hub = -(parent_.getBodyRotation(s) * X_PB_.R() * SimTK::Vec3(0, 0, 1));  // rotor axis, G
     for (const auto& st : d_.strips) {
         StripState ss;
-        force_->stripForce(s, st, ss);
+        ss.axial_force = dot(force_->stripForce(s, st, ss).F, x_hub);
         out.push_back(ss);
     }
     return out;

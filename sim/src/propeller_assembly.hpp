@@ -88,6 +88,16 @@ public:
     bool hasStates() const { return d_.n_modes + nLag() > 0; }
     // steady angle of attack of each strip: reference of the lag states
     void setAlphaRef(std::vector<double> a) { alpha_ref_ = std::move(a); }
+    // Inflow::Momentum: the frozen induced axial velocity v_i of each strip (m/s, fixed in the blade frame
+    // B along e3 = -x of the hub, i.e. the air the strip sees moves at V + v_i along the rotor axis);
+    // PropellerSimulation::solveSteady computes them (SteadyState::strips[i].induced_velocity). Empty: none.
+    // With SimSettings::inflow == Momentum they must be set (one per strip) before the force is evaluated.
+    void setInducedVelocity(std::vector<double> vi) {
+        if (!vi.empty() && vi.size() != d_.strips.size())
+            throw Error("momentum inflow: one induced velocity per aerodynamic strip is needed");
+        vi_ = std::move(vi);
+    }
+    const std::vector<double>& inducedVelocity() const { return vi_; }
     // lag angles a_i of the unsteady lift from the z states (2 per strip)
     void getLag(const State& s, std::vector<double>& lag) const {
         const int nl = nLag(), n = d_.n_modes;
@@ -123,6 +133,9 @@ public:
     Eval evaluate(const State& s, const std::vector<double>& eta, const std::vector<double>& etad, bool want_strips,
                   const std::vector<double>* lag = nullptr) const {
         const int n = d_.n_modes;
+        if (set_.inflow == Inflow::Momentum && vi_.size() != d_.strips.size())
+            throw Error("momentum inflow: the blade's induced velocities have not been set (BladeForce::setInducedVelocity; "
+                        "PropellerSimulation::solveSteady computes them)");
         Eval ev;
         const Transform& X_GB = root_.getBodyTransform(s);
         const SpatialVec& V_GB = root_.getBodyVelocity(s);
@@ -147,7 +160,8 @@ public:
             const SimTK::Vec3 s2 = toSim(st.s2) + cross(th, toSim(st.s2));
             const SimTK::Vec3 s3 = toSim(st.s3) + cross(th, toSim(st.s3));
             const SimTK::Vec3 vp = v0 + cross(w, p) + pd;
-            const SimTK::Vec3 wrel = vair - vp;
+            SimTK::Vec3 wrel = vair - vp;
+            if (!vi_.empty()) wrel[2] += vi_[si];  // frozen induced inflow along e3 = -x of the hub
             StripForce sf{};
             double alpha_eff = 0;
             const double* alpha_lift = nullptr;
@@ -166,7 +180,8 @@ public:
             ev.F += F;
             ev.M += cross(p, F);
             for (int k = 0; k < n; ++k) fgen[k] += dot(F, toSim(st.u[k]) + cross(toSim(st.th[k]), toSim(st.ac)));
-            if (want_strips) ev.strips.push_back({st.geom.r, sf.alpha, sf.cl, sf.cd, sf.at_cl_max});
+            if (want_strips)  // axial force along the rotor axis +x of the hub = -e3
+                ev.strips.push_back({st.geom.r, sf.alpha, sf.cl, sf.cd, sf.at_cl_max, vi_.empty() ? 0.0 : vi_[si], -F[2]});
         }
         if (n == 0) return ev;
         // root-frame accelerations from the prescribed motion (all mobilities are prescribed)
@@ -257,6 +272,7 @@ private:
     SimSettings set_;
     std::vector<double> eta_ref_;
     std::vector<double> alpha_ref_;
+    std::vector<double> vi_;            // frozen induced axial velocity per strip (Inflow::Momentum)
     mutable ZIndex zstart_;
     mutable CacheEntryIndex cache_;
 };

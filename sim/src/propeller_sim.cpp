@@ -9,6 +9,7 @@
 // own System (in parallel threads) and the hub loads are summed.
 #include "whirl/sim/propeller_sim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <thread>
@@ -23,6 +24,12 @@
 namespace whirl::sim {
 
 const char* toString(BladeModel b) { return b == BladeModel::Rigid ? "rigid" : b == BladeModel::Modal ? "modal" : "chain"; }
+const char* toString(Inflow i) { return i == Inflow::Momentum ? "momentum" : "none"; }
+Inflow parseInflow(const std::string& s) {
+    if (s == "none") return Inflow::None;
+    if (s == "momentum") return Inflow::Momentum;
+    throw InputError("command line", 0, "--inflow", "must be one of none|momentum", s);
+}
 
 HubMotion HubMotion::none() {
     HubMotion m;
@@ -67,8 +74,12 @@ PropellerAssembly::PropellerAssembly(SimbodyMatterSubsystem& matter, GeneralForc
                                      const SimSettings& set, const std::vector<int>& blades, const std::vector<double>& eta_ref,
                                      const ChainBladeData* chain_data, const CarrierMotion* motion)
     : index(blades) {
+    if (chain_data && set.inflow == Inflow::Momentum)
+        throw Error("the momentum-inflow option is implemented for rigid and modal blades, not for chain blades");
     const HubDefinition& h = p.hub;
     const double f = static_cast<double>(blades.size()) / p.n_blades;
+    // (the m_scale polar-inertia compensation of keep_polar_inertia is not a body here: it may be negative; the
+    // identification adds its gyroscopic terms to H, identify.hpp)
     Body::Rigid hubBody(MassProperties(f * h.mass, SimTK::Vec3(0),
                                        Inertia(f * (h.polar_inertia + p.extra_polar_inertia), f * h.transverse_inertia,
                                                f * h.transverse_inertia)));
@@ -148,8 +159,91 @@ struct PropellerSystem {
     void setAlphaRef(const std::vector<double>& a) {
         for (auto* f : prop->force) f->setAlphaRef(a);
     }
+    void setInducedVelocity(const std::vector<double>& vi) {
+        for (auto* f : prop->force) f->setInducedVelocity(vi);
+    }
     std::array<double, 6> hubLoads(const State& s) const { return prop->hubLoads(matter, carrier, s); }
 };
+
+// Roots of n independent scalar equations g_i(x_i) = 0 evaluated together (g(x, r) fills every r_i, and r_i
+// depends on x_i only), each g_i continuous with g_i -> -inf / +inf as x_i -> -inf / +inf (true of the
+// momentum residual, whose momentum term grows as x^2 faster than the strip force). Per equation: steps
+// doubling from x0 in the direction the residual's sign asks for until the sign changes, then Illinois false
+// position (bisection where it would leave the bracket) until the bracket or the step is below xtol_i.
+std::vector<double> solveIndependentRoots(const std::function<void(const std::vector<double>&, std::vector<double>&)>& g,
+                                          const std::vector<double>& x0, const std::vector<double>& step,
+                                          const std::vector<double>& xtol, const std::string& what) {
+    const std::size_t n = x0.size();
+    std::vector<double> x = x0, gx(n), a(n), fa(n), b(n), fb(n), h = step, dir(n), prev(n);
+    enum { Bracketing, Bracketed, Done };
+    std::vector<int> state(n, Bracketing), side(n, 0), fp_steps(n, 0);
+    auto check = [&](std::size_t i) {
+        if (!std::isfinite(gx[i]))
+            throw Error(fmt::format("{}: non-finite residual at strip {} (x = {:g})", what, i + 1, x[i]));
+    };
+    g(x, gx);
+    for (std::size_t i = 0; i < n; ++i) {
+        check(i);
+        a[i] = b[i] = x[i];
+        fa[i] = fb[i] = gx[i];
+        dir[i] = gx[i] < 0 ? 1.0 : -1.0;
+        if (gx[i] == 0) state[i] = Done;
+    }
+    auto any = [&](int st) { return std::find(state.begin(), state.end(), st) != state.end(); };
+    for (int it = 0; it < 200 && any(Bracketing); ++it) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (state[i] == Bracketing) x[i] = b[i] + dir[i] * h[i];
+        g(x, gx);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (state[i] != Bracketing) continue;
+            check(i);
+            a[i] = b[i];
+            fa[i] = fb[i];
+            b[i] = x[i];
+            fb[i] = gx[i];
+            if (gx[i] == 0) state[i] = Done;
+            else if ((fa[i] > 0) != (fb[i] > 0)) state[i] = Bracketed;
+            else h[i] *= 2;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (state[i] == Bracketing) throw Error(fmt::format("{}: no sign change found for strip {}", what, i + 1));
+    for (int it = 0; it < 400 && any(Bracketed); ++it) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (state[i] != Bracketed) continue;
+            double c = (a[i] * fb[i] - b[i] * fa[i]) / (fb[i] - fa[i]);
+            if (!(c > std::min(a[i], b[i]) && c < std::max(a[i], b[i]))) c = 0.5 * (a[i] + b[i]);
+            prev[i] = x[i];
+            x[i] = c;
+        }
+        g(x, gx);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (state[i] != Bracketed) continue;
+            check(i);
+            const double c = x[i], fc = gx[i];
+            ++fp_steps[i];
+            if (fc == 0) {
+                state[i] = Done;
+                continue;
+            }
+            if ((fc > 0) == (fb[i] > 0)) {
+                b[i] = c;
+                fb[i] = fc;
+                if (side[i] == -1) fa[i] *= 0.5;
+                side[i] = -1;
+            } else {
+                a[i] = c;
+                fa[i] = fc;
+                if (side[i] == 1) fb[i] *= 0.5;
+                side[i] = 1;
+            }
+            if (std::abs(b[i] - a[i]) <= xtol[i] || (fp_steps[i] > 1 && std::abs(c - prev[i]) <= xtol[i])) state[i] = Done;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (state[i] != Done) throw Error(fmt::format("{}: the root search did not converge for strip {}", what, i + 1));
+    return x;
+}
 
 }  // namespace
 
@@ -161,6 +255,7 @@ struct PropellerSimulation::Impl {
     ModalBladeData data;
     std::vector<double> eta_ss;     // modal: modal coordinates; chain: joint angles
     std::vector<double> alpha_ss;   // steady angle of attack per strip (reference of the unsteady-lift states)
+    std::vector<double> vi_ss;      // Inflow::Momentum: frozen induced axial velocity per strip (m/s); else empty
     std::unique_ptr<ChainBladeData> chain;  // BladeModel::Chain
     bool have_steady = false;
     std::mutex steady_mutex;  // simulate() computes the steady state on first use
@@ -174,6 +269,10 @@ PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const 
         throw Error(fmt::format("blade pitch at 0.75 R must lie within +-80 deg (got {:.2f} deg)", settings.pitch_075 * kRadToDeg));
     if (settings.unsteady_lift && settings.blades == BladeModel::Chain)
         throw Error("the unsteady-lift option is implemented for rigid and modal blades, not for chain blades");
+    if (settings.inflow == Inflow::Momentum && settings.blades == BladeModel::Chain)
+        throw Error("the momentum-inflow option is implemented for rigid and modal blades, not for chain blades");
+    if (settings.inflow == Inflow::Momentum && !(settings.v >= 0))
+        throw Error(fmt::format("momentum inflow needs a flight speed >= 0 (got {:g} m/s)", settings.v));
     impl_->prop = prop;
     impl_->set = settings;
     const int n = settings.blades == BladeModel::Modal ? settings.n_modes : 0;
@@ -187,6 +286,7 @@ PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const 
 
 PropellerSimulation::~PropellerSimulation() = default;
 const SimSettings& PropellerSimulation::settings() const { return impl_->set; }
+double PropellerSimulation::bladesPolarInertia() const { return impl_->prop.n_blades * impl_->data.inertia[2][2]; }
 const PropellerDefinition& PropellerSimulation::propeller() const { return impl_->prop; }
 
 SteadyState PropellerSimulation::solveSteady() {
@@ -197,27 +297,90 @@ SteadyState PropellerSimulation::solveSteady() {
     const ChainBladeData* cd = m.chain.get();
     PropellerSystem bs(m.prop, m.data, m.set, {0}, HubMotion::none(), std::vector<double>(n, 0.0), cd);
     State& s = bs.state;
+    const bool momentum = m.set.inflow == Inflow::Momentum;
+    m.vi_ss.clear();
+    if (momentum) bs.setInducedVelocity(std::vector<double>(m.data.strips.size(), 0.0));
     bs.system.prescribe(s);  // prescribed q, u at the state's time (the integrators do this themselves)
     bs.system.realize(s, Stage::Velocity);
+    // modal equilibrium at the blade force's current induced velocities, Newton from eta0
+    const std::vector<double> zero(n, 0.0);
+    double ftol = 0;
+    auto solveEta = [&](const std::vector<double>& eta0) {
+        const BladeForce& f = *bs.prop->force.front();
+        auto residual = [&](const std::vector<double>& eta, std::vector<double>& r) { r = f.evaluate(s, eta, zero, false).etadd; };
+        if (ftol == 0) {  // scale: accelerations ~ omega_1^2 * eta; tolerance relative to the centrifugal forcing
+            std::vector<double> r0;
+            residual(std::vector<double>(n, 0.0), r0);
+            double f0 = 0;
+            for (double v : r0) f0 = std::max(f0, std::abs(v));
+            ftol = std::max(1e-12, 1e-11 * f0);
+        }
+        const NonlinearResult nr = solveNonlinear(residual, eta0, ftol, "steady state of the modal blade");
+        m.eta_ss = nr.x;
+        out.iterations += nr.iterations;
+        out.residual = nr.residual;
+    };
     if (cd) {  // chain: Newton on the joint angles, residual = joint accelerations at zero joint speeds
         const NonlinearResult nr = bs.prop->chain.front()->solveEquilibrium(bs.system, s, m.eta_ss);
         m.eta_ss = nr.x;
         out.iterations = nr.iterations;
         out.residual = nr.residual;
-    } else if (n > 0) {
-        const std::vector<double> zero(n, 0.0);
-        const BladeForce& f = *bs.prop->force.front();
-        auto residual = [&](const std::vector<double>& eta, std::vector<double>& r) { r = f.evaluate(s, eta, zero, false).etadd; };
-        // scale: accelerations ~ omega_1^2 * eta; tolerance relative to the centrifugal forcing
-        std::vector<double> r0;
-        residual(std::vector<double>(n, 0.0), r0);
-        double f0 = 0;
-        for (double v : r0) f0 = std::max(f0, std::abs(v));
-        const NonlinearResult nr = solveNonlinear(residual, std::vector<double>(n, 0.0), std::max(1e-12, 1e-11 * f0),
-                                                  "steady state of the modal blade");
-        m.eta_ss = nr.x;
-        out.iterations = nr.iterations;
-        out.residual = nr.residual;
+    } else if (!momentum) {
+        if (n > 0) solveEta(std::vector<double>(n, 0.0));
+    } else {
+        // Annulus momentum inflow (see Inflow): per strip N * axial force(v_i) = dT_momentum(v_i), alternated with
+        // the modal equilibrium (a fixed point: the inflow changes the loads, the deflection changes the strips)
+        BladeForce& f = *bs.prop->force.front();
+        const auto& strips = m.data.strips;
+        const std::size_t ns = strips.size();
+        const double V = m.set.v, rho = m.set.rho, Nb = m.prop.n_blades;
+        std::vector<double> step(ns), xtol(ns);
+        double wmax = 0;
+        for (std::size_t i = 0; i < ns; ++i) {
+            const double W = std::hypot(V, m.prop.omega * strips[i].geom.r);
+            wmax = std::max(wmax, W);
+            step[i] = std::max(0.02 * W, 0.1);
+            xtol[i] = 1e-12 * std::max(W, 1.0);
+        }
+        std::vector<double> vi(ns, 0.0);
+        const int max_outer = 100;
+        bool converged = false;
+        double dv = 0;
+        for (int it = 1; it <= max_outer && !converged; ++it) {
+            if (n > 0) solveEta(m.eta_ss);
+            const std::vector<double>& eta = m.eta_ss;
+            auto g = [&](const std::vector<double>& v, std::vector<double>& r) {
+                f.setInducedVelocity(v);
+                const auto ev = f.evaluate(s, eta, zero, true);
+                r.resize(ns);
+                for (std::size_t i = 0; i < ns; ++i)
+                    r[i] = rho > 0 ? annulusMomentumThrust(rho, V, v[i], strips[i].geom.r, strips[i].geom.width) -
+                                         Nb * ev.strips[i].axial_force
+                                   : v[i];  // vacuum: no air, no induced velocity
+            };
+            const std::vector<double> vn = solveIndependentRoots(g, vi, step, xtol, "momentum inflow (annulus BEM)");
+            dv = 0;
+            for (std::size_t i = 0; i < ns; ++i) dv = std::max(dv, std::abs(vn[i] - vi[i]));
+            vi = vn;
+            f.setInducedVelocity(vi);
+            out.inflow_iterations = it;
+            converged = n == 0 || dv <= 1e-10 * std::max(wmax, 1.0);
+        }
+        if (!converged)
+            throw Error(fmt::format("steady state with momentum inflow at V = {:.4g} m/s, pitch {:.3f} deg: the inflow / "
+                                    "modal-equilibrium iteration did not converge in {} iterations (last change of v_i "
+                                    "{:.3g} m/s)",
+                                    V, m.set.pitch_075 * kRadToDeg, max_outer, dv));
+        if (n > 0) solveEta(m.eta_ss);  // the equilibrium at the final induced velocities
+        m.vi_ss = vi;
+        double sw = 0;
+        for (std::size_t i = 0; i < ns; ++i) {
+            const double w = strips[i].geom.r * strips[i].geom.width;  // annulus area / 2 pi
+            out.mean_induced_velocity += w * vi[i];
+            sw += w;
+        }
+        out.mean_induced_velocity /= sw;
+        out.mean_axial_induction = V > 0 ? out.mean_induced_velocity / V : 0.0;
     }
     m.alpha_ss.clear();  // steady angles of attack: the reference of the unsteady-lift lag states
     if (!cd)
@@ -230,6 +393,7 @@ SteadyState PropellerSimulation::solveSteady() {
     for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
     PropellerSystem b(m.prop, m.data, m.set, all, HubMotion::none(), m.eta_ss, cd);
     b.setAlphaRef(m.alpha_ss);
+    b.setInducedVelocity(m.vi_ss);
     b.system.prescribe(b.state);
     b.system.realize(b.state, Stage::Acceleration);
     std::array<double, 6> load = b.hubLoads(b.state);
@@ -275,6 +439,7 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
     for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
     PropellerSystem b(m.prop, m.data, m.set, all, hm, m.eta_ss, m.chain.get());
     b.setAlphaRef(m.alpha_ss);
+    b.setInducedVelocity(m.vi_ss);
     std::array<double, 6> avg{};
     const double passage = 2 * Pi / (m.prop.n_blades * m.prop.omega);
     for (int i = 0; i < n_azimuth; ++i) {
@@ -312,6 +477,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
         try {
             PropellerSystem b(m.prop, m.data, m.set, groups[g], motion, m.eta_ss, cd);
             b.setAlphaRef(m.alpha_ss);
+            b.setInducedVelocity(m.vi_ss);
             const bool first = groups[g].front() == 0;
             auto sample = [&](const State& s, int i) {
                 HubLoadSample& hs = per[g][i];

@@ -69,6 +69,7 @@ struct PointTM {
     // elastic blades: in the rotating frame a static tilt forces them at 1/rev, close to their first flap
     // mode (1.5P), so their zero-frequency response is dynamic, not quasi-static.
     double low_frequency_error = -1;
+    double polar_compensation = 0;             // kg m^2, m_scale polar-inertia compensation added to H (gyroscopic)
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 

@@ -1,6 +1,7 @@
 // Strip-theory aerodynamics of one blade strip (thesis §3.1.1): lift slope cl_alpha, |C_L| <= cl_max,
-// constant drag cd_min, no aerodynamic moment, no induced velocity. Plain types; frame-agnostic: every
-// vector is given in one common frame.
+// constant drag cd_min, no aerodynamic moment, no induced velocity (the optional momentum inflow of
+// SimSettings::inflow enters through the relative wind w; see annulusMomentumThrust). Plain types;
+// frame-agnostic: every vector is given in one common frame.
 #pragma once
 
 #include "whirl/sim/blade.hpp"
@@ -22,6 +23,19 @@ struct StripForce {
 // model); the force directions still follow the instantaneous relative wind.
 StripForce calcStripForce(const AeroDefinition& aero, double rho, double chord, double width, const Vec3& w,
                           const Vec3& s1, const Vec3& s2, const Vec3& s3, const double* alpha_lift = nullptr);
+
+// Axial momentum theory of one annulus (radius r, width dr) of the rotor disc, no swirl, no tip loss: the
+// thrust (N, along the flight direction, all blades) that the annulus must carry for an induced axial
+// velocity vi (m/s, positive along the inflow, i.e. the axial inflow at the disc is V + vi) at flight speed
+// V >= 0:
+//   propeller and light windmill states (a = vi / V >= -0.4):  dT = 4 pi r rho (V + vi) vi dr
+//   turbulent-wake state (a < -0.4, windmill/turbine side, where the momentum relation fails):
+//     Glauert's empirical correction in Buhl's form (NREL/TP-500-36834, 2005, with F = 1),
+//     C_T = 8/9 - 4/9 a_t + 14/9 a_t^2 with a_t = -a and dT = -C_T (1/2) rho V^2 2 pi r dr,
+//     which joins the momentum branch with equal value and slope at a = -0.4.
+// dT is continuous and strictly increasing in vi over the whole real line (-> -inf / +inf).
+double annulusMomentumThrust(double rho, double V, double vi, double r, double dr);
+constexpr double kTurbulentWakeInduction = -0.4;  // a = vi / V below which the empirical correction is used
 
 // Unsteady (circulatory) lift by R.T. Jones' two-state approximation of the Wagner function
 // phi(s) = 1 - A1 exp(-b1 s) - A2 exp(-b2 s), s = W t / b (b = half chord), SPEC §6:

@@ -37,6 +37,28 @@ struct HubMotion {
                               const std::array<double, 6>& phase);
 };
 
+// Axial inflow at the blade strips (an option beyond the thesis, off by default).
+//   None:     the thesis' strip model (§3.1.1): the strips see flight speed + rotation + blade motion only,
+//             no induced velocity.
+//   Momentum: annulus blade-element momentum theory (BEM) at the steady operating point. Each strip i
+//             (radius r_i, width dr_i) sweeps an annulus whose induced axial velocity v_i satisfies
+//               N * (axial force of strip i) = dT_i(v_i) = 4 pi r_i rho (V + v_i) v_i dr_i
+//             (annulusMomentumThrust in aero.hpp): no swirl (a' = 0), no tip loss (as the thesis'
+//             no-tip-loss choice), the strip force from the strip aerodynamics itself (deformed modal
+//             blade included; r_i and dr_i of the undeformed strip). Windmilling (negative thrust) gives
+//             v_i < 0; in the turbulent-wake state a = v_i / V < -0.4 Glauert's empirical correction
+//             (Buhl's form) replaces the momentum relation (below a = -1, reversed flow at the disc, no
+//             momentum model holds and the correction is merely extrapolated). Each strip's v_i is found
+//             by a bracketed root search (Illinois false position); modal blades alternate it with the
+//             Newton solve of the modal equilibrium until both converge.
+//             Frozen-wake, quasi-steady inflow: the steady v_i is then kept fixed per strip, in the rotating
+//             blade frame (along the rotor axis -x of the hub, moving with the disc), in simulate() and
+//             calcFrozenStaticLoads(); the axial inflow each strip sees becomes V + v_i. A dynamic-inflow
+//             model is beyond scope. Rigid and modal blades; chain blades throw whirl::Error.
+enum class Inflow { None, Momentum };
+const char* toString(Inflow i);         // "none" | "momentum"
+Inflow parseInflow(const std::string& s);  // throws InputError (key --inflow)
+
 struct SimSettings {
     BladeModel blades = BladeModel::Modal;
     int n_modes = 3;            // modal blades
@@ -51,6 +73,7 @@ struct SimSettings {
     double alpha_unit = 1e-6;   // lag states are integrated as (a - alpha_steady) / alpha_unit (rad)
     int threads = 0;            // simulate(): blade groups integrated in parallel threads (0 = all cores, 1 = one
                                 // System with all blades; the results do not depend on it beyond round-off)
+    Inflow inflow = Inflow::None;  // axial induced velocity (see Inflow); None = the thesis' model
 };
 
 struct HubLoadSample {
@@ -62,6 +85,9 @@ struct HubLoadSample {
 struct StripState {
     double r = 0, alpha = 0, cl = 0, cd = 0;
     bool at_cl_max = false;
+    double induced_velocity = 0;  // m/s, axial induced velocity v_i of the strip (0 unless Inflow::Momentum)
+    double axial_force = 0;       // N, aerodynamic force of the strip (one blade) along the rotor axis,
+                                  // positive in the thrust direction (+x_P)
 };
 
 // Steady operating point in axial flow (blade states in equilibrium in the rotating frame).
@@ -78,6 +104,10 @@ struct SteadyState {
     int iterations = 0;             // Newton (KINSOL) iterations
     double residual = 0;            // final residual norm (modal accelerations, 1/s^2; chain: joint rad/s^2)
     std::array<double, 3> tip{};    // blade tip steady elastic deflection: flap, lag, torsion
+    // Inflow::Momentum: annulus-area-weighted means over the strips of v_i (m/s) and of a = v_i / V (0 at V = 0)
+    double mean_induced_velocity = 0;
+    double mean_axial_induction = 0;
+    int inflow_iterations = 0;      // Inflow::Momentum: outer (inflow / modal equilibrium) iterations
 };
 
 class PropellerSimulation {
@@ -88,9 +118,12 @@ public:
     PropellerSimulation& operator=(const PropellerSimulation&) = delete;
 
     const SimSettings& settings() const;
+    // polar inertia (kg m^2, about x_P) of the simulated blades, all N (the rigid-body part of the blade model)
+    double bladesPolarInertia() const;
     const PropellerDefinition& propeller() const;
 
-    // Equilibrium in the rotating frame, by Newton (SUNDIALS KINSOL) on the modal accelerations.
+    // Equilibrium in the rotating frame, by Newton (SUNDIALS KINSOL) on the modal accelerations; with
+    // Inflow::Momentum together with the strips' induced velocities (alternating fixed-point iterations).
     SteadyState solveSteady();
     // Time history from the steady state under prescribed hub motion, loads sampled
     // every dt_out (solves the steady state on first use). Thread-safe: several simulate() calls may run
