@@ -152,6 +152,7 @@ void firstOnset(Analysis& a) {
 }
 
 std::string fmtV(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "stable"; }
+std::string fmtVU(double v) { return std::isfinite(v) ? fmt::format("{:.2f} m/s", v) : "stable"; }
 
 struct RunOptions {
     std::string file, out;
@@ -206,7 +207,7 @@ void runStudy(const RunOptions& o) {
         writeModel(st, a.model, tmf, rho, speeds);
         a.json = analyseFlutter(a.model, st.method, {}, d);
         firstOnset(a);
-        spdlog::info("flutter {}: V_F = {} m/s{}", a.name, fmtV(a.v_f), std::isfinite(a.v_f) ? fmt::format(", {:.3f} Hz ({})", a.f_f, a.mode) : "");
+        spdlog::info("flutter {}: V_F = {}{}", a.name, fmtVU(a.v_f), std::isfinite(a.v_f) ? fmt::format(", {:.3f} Hz ({})", a.f_f, a.mode) : "");
         if (o.plots) {
             const std::string why = plot("plot_vgf.py", {d + "/flutter.json", "--out", dir + "/plots/vgf_" + a.name + ".png"}, log);
             if (!why.empty()) spdlog::warn("plot of {}: {}", a.name, why);
@@ -343,7 +344,7 @@ void runStudy(const RunOptions& o) {
                              "physics, not error.\n",
                              rig->v_f, 100 * (rig->v_f / hr->v_f - 1));
         else
-            r << fmt::format("* **TM rigid vs HR.** HR: {} m/s, TM rigid: {} m/s.\n", fmtV(hr->v_f), fmtV(rig->v_f));
+            r << fmt::format("* **TM rigid vs HR.** HR: {}, TM rigid: {}.\n", fmtVU(hr->v_f), fmtVU(rig->v_f));
     }
     // elastic trend over k_scale (cases with m_scale 1 and modal blades)
     std::vector<std::pair<double, const Analysis*>> trend;
@@ -358,7 +359,7 @@ void runStudy(const RunOptions& o) {
         std::sort(trend.begin(), trend.end(), [](auto& x, auto& y) { return x.first > y.first; });
         r << "* **Blade elasticity (k_scale, m_scale 1).** ";
         for (std::size_t i = 0; i < trend.size(); ++i)
-            r << fmt::format("{}k = {:g}: {} m/s", i ? "; " : "", trend[i].first, fmtV(trend[i].second->v_f));
+            r << fmt::format("{}k = {:g}: {}", i ? "; " : "", trend[i].first, fmtVU(trend[i].second->v_f));
         r << ". Thesis: k 10: 167.66, k 2 and 1: stable to 1.4 V_D, k 0.5: 192.71, k 0.25: 70.88 m/s. ";
         if (rig && std::isfinite(rig->v_f)) {
             int above = 0, n = 0;
@@ -379,11 +380,11 @@ void runStudy(const RunOptions& o) {
         };
         const Analysis *k2m1 = at(2, 1), *k2m2 = at(2, 2), *k1m1 = at(1, 1), *k1m05 = at(1, 0.5);
         if (k2m1 && k2m2 && k1m1 && k1m05)
-            r << fmt::format("* **Mass vs stiffness (thesis §3.3.2).** k 2 / m 1: {}; k 2 / m 2: {}; k 1 / m 1: {}; k 1 / m 0.5: {} m/s. "
+            r << fmt::format("* **Mass vs stiffness (thesis §3.3.2).** k 2 / m 1: {}; k 2 / m 2: {}; k 1 / m 1: {}; k 1 / m 0.5: {}. "
                              "Doubling the mass at constant stiffness halves the blade's frequency squared like halving the "
                              "stiffness, yet the thesis found that the stiffness, not the mass, drives the stabilisation; compare "
                              "k 2 / m 2 with k 1 / m 1 (same frequencies) above.\n",
-                             fmtV(k2m1->v_f), fmtV(k2m2->v_f), fmtV(k1m1->v_f), fmtV(k1m05->v_f));
+                             fmtVU(k2m1->v_f), fmtVU(k2m2->v_f), fmtVU(k1m1->v_f), fmtVU(k1m05->v_f));
     }
     for (const auto& c : st.cases)
         if (c.config.prop.aero.cd_min != prop.aero.cd_min)
@@ -392,10 +393,23 @@ void runStudy(const RunOptions& o) {
                     b.config.prop.blade.k_scale == c.config.prop.blade.k_scale && b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
                     const Analysis *x = find(c.name), *y = find(b.name);
                     if (x && y)
-                        r << fmt::format("* **C_D,min sensitivity.** {} with C_D,min = {:g}: {} m/s; with the thesis' {:g}: {} m/s. The "
+                        r << fmt::format("* **C_D,min sensitivity.** {} with C_D,min = {:g}: {}; with the thesis' {:g}: {}. The "
                                          "unusually high thesis drag (0.15) enters the TM through the trim and the linearised "
                                          "drag terms; HR ignores it.\n",
-                                         c.label, c.config.prop.aero.cd_min, fmtV(x->v_f), prop.aero.cd_min, fmtV(y->v_f));
+                                         c.label, c.config.prop.aero.cd_min, fmtVU(x->v_f), prop.aero.cd_min, fmtVU(y->v_f));
+                }
+    for (const auto& c : st.cases)
+        if (c.config.set.sim.unsteady_lift)
+            for (const auto& b : st.cases)
+                if (!b.config.set.sim.unsteady_lift && b.config.set.sim.blades == c.config.set.sim.blades &&
+                    b.config.prop.aero.cd_min == c.config.prop.aero.cd_min && b.config.prop.blade.k_scale == c.config.prop.blade.k_scale &&
+                    b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
+                    const Analysis *x = find(c.name), *y = find(b.name);
+                    if (x && y)
+                        r << fmt::format("* **Lift deficiency.** {} (Jones-Wagner lift lag per strip): {}; quasi-steady strips (the "
+                                         "thesis' model): {}. HR with and without Theodorsen's lag differ by ~24 % for this "
+                                         "propeller (docs/calibration.md).\n",
+                                         c.label, fmtVU(x->v_f), fmtVU(y->v_f));
                 }
     r << "\n## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
     for (const auto& q : quality) {

@@ -75,6 +75,7 @@ const Schema& caseSchema() {
         s.real("k_scale", "-", "Blade stiffness scale").def(1.0).positive();
         s.real("m_scale", "-", "Blade mass scale (propeller polar inertia kept, thesis §3.1.2)").def(1.0).positive();
         s.real("cd_min", "-", "Profile drag coefficient instead of the propeller file's aero.cd_min").nonNegative();
+        s.boolean("unsteady_lift", "Jones-Wagner lift lag per strip for this case (default: simulation.unsteady_lift)");
         s.real("thesis", "m/s", "Thesis Table 3.4 flutter speed of this case (for the comparison table)").positive();
         s.boolean("thesis_stable", "The thesis found this case stable up to 1.4 V_D").def(false);
         s.boolean("quick", "Part of `whirl run --quick`").def(false);
@@ -242,6 +243,10 @@ Study loadStudy(const std::string& path) {
         cf.set = set;
         const std::string b = c.text("blades");
         cf.set.sim.blades = b == "rigid" ? sim::BladeModel::Rigid : b == "modal" ? sim::BladeModel::Modal : sim::BladeModel::Chain;
+        if (c.has("unsteady_lift")) {
+            if (b == "chain" && c.boolean("unsteady_lift")) c.fail("unsteady_lift", "not implemented for chain blades", b);
+            cf.set.sim.unsteady_lift = c.boolean("unsteady_lift");
+        }
         if (c.has("n_modes")) {
             if (b != "modal") c.fail("n_modes", "only for modal blades", b);
             cf.set.sim.n_modes = c.integer("n_modes");
