@@ -390,6 +390,7 @@ void runStudy(const RunOptions& o) {
         if (c.config.prop.aero.cd_min != prop.aero.cd_min)
             for (const auto& b : st.cases)
                 if (b.config.prop.aero.cd_min == prop.aero.cd_min && b.config.set.sim.blades == c.config.set.sim.blades &&
+                    b.config.set.sim.unsteady_lift == c.config.set.sim.unsteady_lift && b.config.trim == c.config.trim &&
                     b.config.prop.blade.k_scale == c.config.prop.blade.k_scale && b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
                     const Analysis *x = find(c.name), *y = find(b.name);
                     if (x && y)
@@ -401,7 +402,7 @@ void runStudy(const RunOptions& o) {
     for (const auto& c : st.cases)
         if (c.config.set.sim.unsteady_lift)
             for (const auto& b : st.cases)
-                if (!b.config.set.sim.unsteady_lift && b.config.set.sim.blades == c.config.set.sim.blades &&
+                if (!b.config.set.sim.unsteady_lift && b.config.set.sim.blades == c.config.set.sim.blades && b.config.trim == c.config.trim &&
                     b.config.prop.aero.cd_min == c.config.prop.aero.cd_min && b.config.prop.blade.k_scale == c.config.prop.blade.k_scale &&
                     b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
                     const Analysis *x = find(c.name), *y = find(b.name);

@@ -71,6 +71,7 @@ const Schema& caseSchema() {
         s.text("name", "Name: TM file stem and key in the flutter-speed table (letters, digits, _ and -)").req();
         s.text("label", "Label in tables and plots; default: the name");
         s.choice("blades", {"rigid", "modal", "chain"}, "Blade representation").req();
+        s.choice("trim", {"windmill", "power", "tq"}, "Trim law of this case (default: the study's trim)");
         s.integer("n_modes", "Blade modes (modal blades); default: simulation.n_modes").atLeast(1).atMost(30);
         s.real("k_scale", "-", "Blade stiffness scale").def(1.0).positive();
         s.real("m_scale", "-", "Blade mass scale (propeller polar inertia kept, thesis §3.1.2)").def(1.0).positive();
@@ -133,6 +134,18 @@ const Schema& quickSchema() {
     return s;
 }
 
+const Schema& validateSchema() {
+    static const Schema s = [] {
+        Schema s("validate", "Time-domain validation (whirl validate; thesis Fig. 2.7, SPEC §8 rung 7): the free 2-DOF "
+                             "pylon of the structure file with the propeller in Simbody against the TM flutter solution.");
+        s.reals("speeds", "m/s", "Airspeeds (increasing), around the flutter point").req();
+        s.choice("blades", {"rigid", "chain"}, "Blade representation of both the TM and the free run").def("rigid");
+        s.real("t_end", "s", "Length of each free run").def(3.0).positive();
+        return s;
+    }();
+    return s;
+}
+
 bool validName(const std::string& n) {
     if (n.empty()) return false;
     for (char c : n)
@@ -174,6 +187,7 @@ const schema::Schema& studyFileSchema() {
         s.object("flutter", flutterSchema(), "Flutter analyses (whirl run)");
         s.object("maps", mapsSchema(), "Stability maps (whirl run)");
         s.object("quick", quickSchema(), "The --quick variant (whirl run)");
+        s.object("validate", validateSchema(), "Time-domain validation (whirl validate)");
         return s;
     }();
     return s;
@@ -251,7 +265,7 @@ Study loadStudy(const std::string& path) {
             if (b != "modal") c.fail("n_modes", "only for modal blades", b);
             cf.set.sim.n_modes = c.integer("n_modes");
         }
-        cf.trim = trim;
+        cf.trim = c.has("trim") ? c.text("trim") : trim;
         cf.v = speeds;
         cf.linearity = lin;
         st.cases.push_back(sc);
@@ -298,6 +312,20 @@ Study loadStudy(const std::string& path) {
         st.quick_samples_per_width = q.integer("samples_per_width");
         st.quick_n_speeds = q.integer("n_speeds");
         st.quick_map_grid = q.text("map_grid");
+    }
+    if (r.has("validate")) {
+        const Record vr = r.object("validate");
+        st.has_validate = true;
+        st.validate_v = vr.reals("speeds");
+        for (std::size_t k = 0; k < st.validate_v.size(); ++k) {
+            if (!(st.validate_v[k] > 0)) vr.failItem("speeds", k, "speeds must be > 0 m/s", fmt::format("{:g}", st.validate_v[k]));
+            if (k > 0 && !(st.validate_v[k] > st.validate_v[k - 1]))
+                vr.failItem("speeds", k, "speeds must increase", fmt::format("{:g}", st.validate_v[k]));
+        }
+        if (st.validate_v.empty()) vr.fail("speeds", "give at least one speed");
+        st.validate_blades = vr.text("blades");
+        st.validate_t_end = vr.real("t_end");
+        if (st.structure_file.empty()) r.fail("structure_file", "the validation needs the structure file (the pylon)");
     }
     return st;
 }

@@ -3,11 +3,10 @@
 // V = 142 m/s, pitch_075 = 40 deg, sea level, from the steady state under the SPEC §4 hub pulse (theta,
 // 5e-4 rad, raised cosine of width 1/30 s), RK-Merson at the default accuracy (SimSettings::accuracy).
 //
-// PropellerSimulation::simulate integrates the five (dynamically independent) blades in parallel threads,
-// one per core. Reported per configuration:
-//   wall_per_sim_s  wall-clock seconds per simulated second on this machine (all cores simulate() uses);
-//   cpu_per_sim_s   process CPU seconds per simulated second = the one-core figure (the blades are
-//                   CPU-bound and independent; `taskset -c 0 build/bench/bench_sim` measures it directly).
+// One System with all five blades, one core (SimSettings::threads = 1, as the identification runs it; the
+// first 0.5 s after the pulse, where the blade response is largest). Reported per configuration:
+//   wall_per_sim_s  wall-clock seconds per simulated second on this machine;
+//   cpu_per_sim_s   process CPU seconds per simulated second.
 // After the benchmarks the ratios chain/modal and modal/rigid of the one-core figure are printed.
 #include <benchmark/benchmark.h>
 
@@ -40,6 +39,7 @@ void runSim(benchmark::State& st, BladeModel model, int n, double t_sim, const c
     set.v = 142.0;
     set.rho = 1.255;
     set.pitch_075 = 40 * kDegToRad;
+    set.threads = 1;  // one System with all five blades on one core (the identification's configuration)
     PropellerSimulation sim(reference(), set);
     sim.solveSteady();
     const HubMotion pulse = HubMotion::raisedCosine(4, 5e-4, 1.0 / 30);

@@ -63,6 +63,14 @@ private:
     double rate_, q0_;
 };
 
+// Body accelerations of a System whose mobilities are all prescribed (carrier motion, spin, welds): they
+// depend on the time alone, so the blade forces of one System share one evaluation per time.
+struct PrescribedAccelerations {
+    double t = std::nan("");
+    Vector udot;
+    Vector_<SpatialVec> A_GB;
+};
+
 // ---- one blade: strip aerodynamics + modal coordinates ---------------------------------------
 class BladeForce : public Force::Custom::Implementation {
 public:
@@ -185,14 +193,18 @@ public:
         }
         if (n == 0) return ev;
         // root-frame accelerations from the prescribed motion (all mobilities are prescribed)
-        udot_.resize(matter_.getNU(s));
-        udot_ = 0.0;
-        double qdd[6];
-        motion_->hubAcc(s.getTime(), qdd);
-        const int u0 = carrier_.getFirstUIndex(s);
-        for (int i = 0; i < 6; ++i) udot_[u0 + i] = qdd[i];
-        Vector_<SpatialVec>& A_GB = A_GB_;
-        matter_.calcBodyAccelerationFromUDot(s, udot_, A_GB);
+        PrescribedAccelerations& pa = shared_acc_ ? *shared_acc_ : own_acc_;
+        if (!(pa.t == s.getTime())) {
+            pa.udot.resize(matter_.getNU(s));
+            pa.udot = 0.0;
+            double qdd[6];
+            motion_->hubAcc(s.getTime(), qdd);
+            const int u0 = carrier_.getFirstUIndex(s);
+            for (int i = 0; i < 6; ++i) pa.udot[u0 + i] = qdd[i];
+            matter_.calcBodyAccelerationFromUDot(s, pa.udot, pa.A_GB);
+            pa.t = s.getTime();
+        }
+        const Vector_<SpatialVec>& A_GB = pa.A_GB;
         const SimTK::Vec3 al = ~R * A_GB[root_.getMobilizedBodyIndex()][0];
         const SimTK::Vec3 a0 = ~R * A_GB[root_.getMobilizedBodyIndex()][1];
         const Mat33 Wx = crossMat(w), Ax = crossMat(al);
@@ -265,8 +277,12 @@ private:
     const SimbodyMatterSubsystem& matter_;
     MobilizedBody root_, carrier_;
     const CarrierMotion* motion_;
-    mutable Vector udot_;               // scratch (one force element is used by one thread)
-    mutable Vector_<SpatialVec> A_GB_;
+    // prescribed-motion accelerations: shared by the blades of one System (one System is used by one thread)
+    mutable PrescribedAccelerations own_acc_;
+    std::shared_ptr<PrescribedAccelerations> shared_acc_;
+
+public:
+    void shareAccelerations(std::shared_ptr<PrescribedAccelerations> a) { shared_acc_ = std::move(a); }
     const ModalBladeData& d_;
     AeroDefinition aero_;
     SimSettings set_;

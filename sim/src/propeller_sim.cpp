@@ -76,6 +76,7 @@ PropellerAssembly::PropellerAssembly(SimbodyMatterSubsystem& matter, GeneralForc
     : index(blades) {
     if (chain_data && set.inflow == Inflow::Momentum)
         throw Error("the momentum-inflow option is implemented for rigid and modal blades, not for chain blades");
+    std::shared_ptr<PrescribedAccelerations> acc;  // shared by the blade forces of this System
     const HubDefinition& h = p.hub;
     const double f = static_cast<double>(blades.size()) / p.n_blades;
     // (the m_scale polar-inertia compensation of keep_polar_inertia is not a body here: it may be negative; the
@@ -99,6 +100,8 @@ PropellerAssembly::PropellerAssembly(SimbodyMatterSubsystem& matter, GeneralForc
         Body::Rigid bladeBody(MassProperties(d.mass, com, I));
         blade.push_back(MobilizedBody::Weld(hub, Transform(bladeFrameInHub(k, p.n_blades)), bladeBody, Transform()));
         force.push_back(new BladeForce(forces, matter, blade.back(), motion ? &carrier : nullptr, motion, d, p.aero, set, eta_ref));
+        if (!acc) acc = std::make_shared<PrescribedAccelerations>();
+        force.back()->shareAccelerations(acc);
         Force::Custom(forces, force.back());
     }
 }
