@@ -49,6 +49,11 @@ struct Study {
     int quick_samples_per_width = 0;
     std::string quick_map_grid;
     int quick_n_speeds = 0;
+    // time-domain validation (whirl validate)
+    std::vector<double> validate_v;   // m/s
+    std::string validate_blades = "rigid";
+    double validate_t_end = 3.0;
+    bool has_validate = false;
 };
 
 // Parse and validate (speeds in multiples of V_D become m/s with the propeller file's V_D).
