@@ -39,6 +39,8 @@ add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(identify)
 add_subdirectory(flutter)
+# whirl_validate: the time-domain pylon vs the TM flutter solution (links sim, identify and flutter)
+add_subdirectory(validate)
 add_subdirectory(app)
 
 if(WHIRL_BUILD_TESTS)

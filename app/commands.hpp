@@ -33,5 +33,6 @@ void registerSimCommands(CLI::App& app);       // trim, simulate
 void registerFlutterCommands(CLI::App& app);   // hr, flutter, map
 void registerIdentifyCommands(CLI::App& app);  // identify, tm
 void registerStudyCommands(CLI::App& app);     // sweep, run
+void registerValidateCommand(CLI::App& app);   // validate
 
 }  // namespace whirl::app

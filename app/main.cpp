@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     whirl::app::registerFlutterCommands(app);
     whirl::app::registerIdentifyCommands(app);
     whirl::app::registerStudyCommands(app);
+    whirl::app::registerValidateCommand(app);
 
     try {
         app.parse(argc, argv);

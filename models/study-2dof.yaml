@@ -37,5 +37,6 @@ maps:
     - {case: tm_rigid, v: [142], quick: true}
     - {case: tm_k1, v: [142]}
     - {case: tm_k025, v: [56.8, 99.4, 142]}              # thesis Fig. 3.9: k 0.25 at several speeds
+validate: {speeds: [110, 120, 125, 130, 140], blades: rigid, t_end: 3.0}   # whirl validate (thesis Fig. 2.7)
 quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61,
         map_grid: "omega_theta=40:100:5,omega_psi=40:100:5"}

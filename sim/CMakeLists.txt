@@ -10,7 +10,9 @@ add_library(whirl_sim
   src/propeller_sim.cpp
   src/trim.cpp
   src/chain_data.cpp
-  src/chain_blade.cpp)
+  src/chain_blade.cpp
+  src/modal_fit.cpp
+  src/pylon_sim.cpp)
 target_include_directories(whirl_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_sim PUBLIC whirl_common Eigen3::Eigen
   # SUNDIALS before Simbody: libSimTKmath exports an old, incompatible copy of SUNDIALS' N_Vector
@@ -18,3 +20,4 @@ target_link_libraries(whirl_sim PUBLIC whirl_common Eigen3::Eigen
   PRIVATE SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared ${Simbody_LIBRARIES} Threads::Threads)
 target_include_directories(whirl_sim PRIVATE ${Simbody_INCLUDE_DIR})
+

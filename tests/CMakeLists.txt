@@ -21,6 +21,8 @@ whirl_add_test(test_sim whirl_sim test_propeller_sim.cpp test_trim.cpp test_unst
 whirl_add_test(test_chain whirl_sim TIMEOUT 600 test_chain_blade.cpp)
 whirl_add_test(test_identify whirl_identify test_identify.cpp test_tm_ops.cpp)
 whirl_add_test(test_identify_quality whirl_identify TIMEOUT 900 test_identify_quality.cpp)
+# issue 6: the free 2-DOF pylon in Simbody vs the TM flutter solution (whirl_validate links sim, identify, flutter)
+whirl_add_test(test_pylon whirl_validate TIMEOUT 900 test_pylon_validation.cpp)
 
 # Command-line tests (bad input, JSON outputs, generated docs) run the real `whirl` binary.
 add_subdirectory(cli)

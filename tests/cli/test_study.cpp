@@ -286,3 +286,24 @@ TEST(Run, QuickStudyEndToEnd) {
     ASSERT_EQ(b.code, 0) << b.err;
     for (const auto& q : json::parse(b.out)["tm_quality"]) EXPECT_EQ(q["computed"].get<int>(), 0) << q;
 }
+
+// Issue 6 (thesis Fig. 2.7, SPEC §8 rung 7): `whirl validate` on the default study, two speeds bracketing the
+// rigid-blade flutter point: the free pylon in Simbody and the TM flutter solution agree within the issue's
+// acceptance (damping ratio 0.005, frequency 1 %, flutter speed 2 %) and the outputs exist. The library test
+// (tests/test_pylon_validation.cpp) checks the same at 1e-4 and the vacuum case against closed form.
+TEST(Validate, RigidBladesTimeDomainAgreesWithTm) {
+    TempDir tmp;
+    const fs::path out = tmp.path() / "val";
+    const Result r = runWhirl({"validate", "--v", "120,130", "--out", out.string(), "--json"}, tmp.path());
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_TRUE(j["acceptance"]["passed"].get<bool>());
+    EXPECT_LT(j["acceptance"]["max_abs_d_zeta"].get<double>(), 0.005);
+    EXPECT_LT(j["acceptance"]["max_rel_d_f"].get<double>(), 0.01);
+    const double vt = j["flutter_speed_time_domain_m_s"].get<double>(), vf = j["flutter_speed_tm_m_s"].get<double>();
+    EXPECT_GT(vt, 120.0);
+    EXPECT_LT(vt, 130.0);
+    EXPECT_NEAR(vt, vf, 0.02 * vf);
+    EXPECT_TRUE(fs::exists(out / "validate.csv"));
+    EXPECT_TRUE(fs::exists(out / "validate.json"));
+}
