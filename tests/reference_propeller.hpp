@@ -50,4 +50,14 @@ inline RigidProps rigidProps(const sim::PropellerDefinition& p, double pitch075)
     return r;
 }
 
+// A station quantity get(station) linearly interpolated at radius r (held beyond the tip): the tests' own
+// reading of the model's stations, independent of BladeDefinition's accessors.
+template <class Get>
+double stationLinear(const whirl::sim::PropellerDefinition& p, double r, Get get) {
+    const auto& st = p.blade.stations;
+    for (std::size_t i = 0; i + 1 < st.size(); ++i)
+        if (r <= st[i + 1].r) return get(st[i]) + (r - st[i].r) / (st[i + 1].r - st[i].r) * (get(st[i + 1]) - get(st[i]));
+    return get(st.back());
+}
+
 }  // namespace whirl::test

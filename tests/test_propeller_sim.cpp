@@ -79,11 +79,7 @@ namespace {
 // Independent blade-element quadrature (thesis strip model) of thrust and torque of the rigid propeller.
 void bladeElement(const PropellerDefinition& p, double V, double pitch075, double rho, double& T, double& Q) {
     const auto& st = p.blade.stations;
-    auto lin = [&](double r, auto get) {
-        for (std::size_t i = 0; i + 1 < st.size(); ++i)
-            if (r <= st[i + 1].r) return get(st[i]) + (r - st[i].r) / (st[i + 1].r - st[i].r) * (get(st[i + 1]) - get(st[i]));
-        return get(st.back());
-    };
+    auto lin = [&](double r, auto get) { return whirl::test::stationLinear(p, r, get); };
     const double R = st.back().r, r0 = st.front().r, dr = (R - r0) / p.aero.n_strips;
     const double coll = pitch075 - lin(0.75 * R, [](const Station& s) { return s.twist; });
     T = Q = 0;

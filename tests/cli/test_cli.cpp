@@ -29,94 +29,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-extern char** environ;
+#include "cli_run.hpp"
 
 namespace {
-namespace fs = std::filesystem;
+using namespace whirl::clitest;
 using nlohmann::json;
-
-const std::string kWhirl = WHIRL_EXE;
-const std::string kSource = WHIRL_SOURCE_DIR;
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << "cannot write " << p;
-}
-
-// ---- running the binary -------------------------------------------------------------------------
-
-struct Result {
-    int code = -1;  // exit status; 128 + signal when killed by a signal
-    std::string out, err;
-};
-
-std::ostream& operator<<(std::ostream& os, const Result& r) {
-    return os << "exit " << r.code << "\n--- stdout ---\n" << r.out.substr(0, 4000) << "\n--- stderr ---\n" << r.err;
-}
-
-// A fresh temporary directory per test, removed afterwards.
-class TempDir {
-public:
-    TempDir() {
-        std::string tmpl = (fs::temp_directory_path() / "whirl-cli-XXXXXX").string();
-        std::vector<char> buf(tmpl.begin(), tmpl.end());
-        buf.push_back('\0');
-        if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = buf.data();
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-// Run whirl with `args` (stdin from /dev/null); stdout and stderr go to files in `dir`.
-Result runWhirl(const std::vector<std::string>& args, const fs::path& dir) {
-    const std::string out_path = (dir / "stdout.txt").string(), err_path = (dir / "stderr.txt").string();
-    std::vector<std::string> argv_s{kWhirl};
-    argv_s.insert(argv_s.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, kWhirl.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    Result r;
-    if (rc != 0) {
-        r.err = std::string("posix_spawn failed: ") + std::strerror(rc);
-        return r;
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            r.err = "waitpid failed";
-            return r;
-        }
-    }
-    if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
-    else if (WIFSIGNALED(status)) r.code = 128 + WTERMSIG(status);
-    r.out = readFile(out_path);
-    r.err = readFile(err_path);
-    return r;
-}
 
 // ---- model texts with known line numbers -----------------------------------------------------------
 

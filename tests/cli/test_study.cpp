@@ -25,73 +25,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-extern char** environ;
+#include "cli_run.hpp"
 
 namespace {
-namespace fs = std::filesystem;
+using namespace whirl::clitest;
 using nlohmann::json;
 
-const std::string kWhirl = WHIRL_EXE;
-const std::string kSource = WHIRL_SOURCE_DIR;
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-class TempDir {
-public:
-    TempDir() {
-        std::string tmpl = (fs::temp_directory_path() / "whirl-study-XXXXXX").string();
-        std::vector<char> buf(tmpl.begin(), tmpl.end());
-        buf.push_back('\0');
-        if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = buf.data();
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
 pid_t spawnWhirl(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(kWhirl.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, kWhirl.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    return rc == 0 ? pid : -1;
-}
-
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
-
-Result runWhirl(const std::vector<std::string>& args, const fs::path& dir) {
-    const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
-    Result r;
-    const pid_t pid = spawnWhirl(args, o, e);
-    if (pid < 0) return r;
-    int st = 0;
-    waitpid(pid, &st, 0);
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    r.out = readFile(o);
-    r.err = readFile(e);
-    return r;
+    return whirl::clitest::spawnWhirl(args, out.string(), err.string());
 }
 
 // A small study: modal blades (points take ~0.3 s each, so a kill lands mid-sweep), 2 cases x 4 speeds.
