@@ -412,6 +412,21 @@ void runStudy(const RunOptions& o) {
                                          "propeller (docs/calibration.md).\n",
                                          c.label, fmtVU(x->v_f), fmtVU(y->v_f));
                 }
+    {  // maps at a common speed, ordered by their unstable area (thesis Fig. 3.7)
+        std::map<double, std::vector<std::pair<std::size_t, std::string>>> byV;
+        for (const auto& m : maps) {
+            const Analysis* a = find(m["analysis"].get<std::string>());
+            byV[m["v_m_s"].get<double>()].push_back({m["n_unstable"].get<std::size_t>(), a ? a->label : m["analysis"].get<std::string>()});
+        }
+        for (auto& [V, list] : byV) {
+            if (list.size() < 2) continue;
+            std::stable_sort(list.begin(), list.end());
+            r << fmt::format("* **Stability maps at {:.1f} m/s** (unstable grid points, smallest first): ", V);
+            for (std::size_t i = 0; i < list.size(); ++i) r << fmt::format("{}{} {}", i ? ", " : "", list[i].second, list[i].first);
+            r << ". Thesis Fig. 3.7 at V_D: nominal < m 0.5 < k 2 / m 2 < k 2 (stiffness, more than mass or frequency, sets the "
+                 "unstable area).\n";
+        }
+    }
     r << "\n## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
     for (const auto& q : quality) {
         auto f = [&](const char* k) { return q[k].is_null() ? std::string("-") : fmt::format("{:.2e}", q[k].get<double>()); };

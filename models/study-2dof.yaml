@@ -33,10 +33,13 @@ flutter: {method: g, hr: true, thesis_hr: 138.22, v_min: 28.4, v_max: 198.8, n_s
 maps:
   grid: "omega_theta=40:100:13,omega_psi=40:100:13"   # rad/s; the pylon: 62.73, 69.05
   at:
-    - {case: hr, v: [142]}                               # thesis Fig. 3.7 at V_D
+    - {case: hr, v: [142]}
     - {case: tm_rigid, v: [142], quick: true}
-    - {case: tm_k1, v: [142]}
-    - {case: tm_k025, v: [56.8, 99.4, 142]}              # thesis Fig. 3.9: k 0.25 at several speeds
+    - {case: tm_k1, v: [142]}                            # thesis Fig. 3.7 at V_D: nominal,
+    - {case: tm_k1_m05, v: [142]}                        #   lighter blades (m 0.5),
+    - {case: tm_k2, v: [142]}                            #   stiffer blades (k 2),
+    - {case: tm_k2_m2, v: [142]}                         #   both scaled (k 2 / m 2)
+    - {case: tm_k025, v: [71, 99.4, 142]}                # thesis Fig. 3.9: k 0.25 at 0.5, 0.7, 1.0 V_D
 validate: {speeds: [110, 120, 125, 130, 140], blades: rigid, t_end: 3.0}   # whirl validate (thesis Fig. 2.7)
 quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61,
         map_grid: "omega_theta=40:100:5,omega_psi=40:100:5"}
