@@ -116,6 +116,11 @@ std::vector<SweepCaseResult> runSweep(const std::vector<ConfigSpec>& cases, cons
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t n_done = n_reused, n_computed = 0;
     double busy = 0;  // summed wall time of the computed points
+    // per case: computed points and their summed wall time (the ETA uses each case's own mean: a modal point
+    // costs ~10x a rigid one); points still to do per case
+    std::vector<double> case_busy(cases.size(), 0.0);
+    std::vector<std::size_t> case_done(cases.size(), 0), case_left(cases.size(), 0);
+    for (std::size_t k : todo) ++case_left[jobs[k].c];
     parallelFor(todo.size(), std::min<int>(jn, std::max<std::size_t>(1, todo.size())), [&](std::size_t k) {
         const PointJob& j = jobs[todo[k]];
         const ConfigSpec& c = cases[j.c];
@@ -132,6 +137,9 @@ std::vector<SweepCaseResult> runSweep(const std::vector<ConfigSpec>& cases, cons
         ++n_done;
         ++n_computed;
         busy += dt;
+        case_busy[j.c] += dt;
+        ++case_done[j.c];
+        --case_left[j.c];
         writeManifest();
         if (opt.progress) {
             SweepProgress p;
@@ -139,7 +147,29 @@ std::vector<SweepCaseResult> runSweep(const std::vector<ConfigSpec>& cases, cons
             p.total = jobs.size();
             p.reused = n_reused;
             p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            p.eta_s = busy / n_computed * static_cast<double>(todo.size() - n_computed) / jn;
+            // mean point time of a case: its own; else that of the cases with the same blade model; else all
+            auto kind = [&](std::size_t ci) {
+                return std::make_pair(static_cast<int>(cases[ci].set.sim.blades), cases[ci].set.sim.unsteady_lift);
+            };
+            double left = 0;
+            for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+                if (!case_left[ci]) continue;
+                double mean = busy / n_computed;
+                if (case_done[ci]) {
+                    mean = case_busy[ci] / case_done[ci];
+                } else {
+                    double b = 0;
+                    std::size_t n = 0;
+                    for (std::size_t cj = 0; cj < cases.size(); ++cj)
+                        if (kind(cj) == kind(ci)) {
+                            b += case_busy[cj];
+                            n += case_done[cj];
+                        }
+                    if (n) mean = b / n;
+                }
+                left += case_left[ci] * mean;
+            }
+            p.eta_s = left / jn;
             p.what = fmt::format("{} V = {:.2f} m/s", c.name, c.v[j.iv]);
             p.computed = true;
             opt.progress(p);
