@@ -242,9 +242,8 @@ public:
     }
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<SimTK::Vec3>&, Vector&) const override {
-        std::vector<double> eta, etad;
+        std::vector<double>&eta = eta_s_, &etad = etad_s_, &lag = lag_s_;  // reused: no allocation per evaluation
         getEta(s, eta, etad);
-        std::vector<double> lag;
         getLag(s, lag);
         const Eval ev = evaluate(s, eta, etad, false, nLag() > 0 ? &lag : nullptr);
         const Rotation& R = root_.getBodyTransform(s).R();
@@ -279,6 +278,7 @@ private:
     const CarrierMotion* motion_;
     // prescribed-motion accelerations: shared by the blades of one System (one System is used by one thread)
     mutable PrescribedAccelerations own_acc_;
+    mutable std::vector<double> eta_s_, etad_s_, lag_s_;  // calcForce scratch
     std::shared_ptr<PrescribedAccelerations> shared_acc_;
 
 public:

@@ -262,7 +262,17 @@ struct PropellerSimulation::Impl {
     std::unique_ptr<ChainBladeData> chain;  // BladeModel::Chain
     bool have_steady = false;
     std::mutex steady_mutex;  // simulate() computes the steady state on first use
+    // plus_x is simulated as the mirror image: loads back to the real propeller
+    void mirrorLoads(std::array<double, 6>& l) const {
+        if (prop.rotation == RotationSense::PlusX)
+            for (int j = 0; j < 6; ++j) l[j] *= kMirror[j];
+    }
 };
+
+void PropellerSimulation::ensureSteady() const {
+    std::lock_guard<std::mutex> lock(impl_->steady_mutex);
+    if (!impl_->have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
+}
 
 PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const SimSettings& settings)
     : impl_(std::make_unique<Impl>()) {
@@ -406,8 +416,7 @@ SteadyState PropellerSimulation::solveSteady() {
     } else {
         out.strips = b.prop->force.front()->evaluate(b.state, m.eta_ss, std::vector<double>(n, 0.0), true).strips;
     }
-    if (m.prop.rotation == RotationSense::PlusX)
-        for (int i = 0; i < 6; ++i) load[i] *= kMirror[i];
+    m.mirrorLoads(load);
     out.load = load;
     out.thrust = load[0];
     out.torque = -rotationSign(m.prop.rotation) * load[3];
@@ -426,10 +435,7 @@ SteadyState PropellerSimulation::solveSteady() {
 
 std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth) const {
     const Impl& m = *impl_;
-    {
-        std::lock_guard<std::mutex> lock(impl_->steady_mutex);
-        if (!m.have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
-    }
+    ensureSteady();
     if (n_azimuth < 1) throw Error("calcFrozenStaticLoads: need n_azimuth >= 1");
     HubMotion hm;
     hm.eval = [q](double, double qq[6], double qd[6], double qdd[6]) {
@@ -452,8 +458,7 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
         const auto l = b.hubLoads(b.state);
         for (int j = 0; j < 6; ++j) avg[j] += l[j] / n_azimuth;
     }
-    if (m.prop.rotation == RotationSense::PlusX)
-        for (int j = 0; j < 6; ++j) avg[j] *= kMirror[j];
+    m.mirrorLoads(avg);
     return avg;
 }
 
@@ -461,10 +466,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                                                          double t_first) const {
     const Impl& m = *impl_;
     if (!(dt_out > 0) || !(t_end >= 0)) throw Error("simulate: need dt_out > 0 and t_end >= 0");
-    {
-        std::lock_guard<std::mutex> lock(impl_->steady_mutex);  // the run starts from the steady state
-        if (!m.have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
-    }
+    ensureSteady();  // the run starts from the steady state
     const ChainBladeData* cd = m.chain.get();
     if (!(t_first >= 0) || t_first > t_end) throw Error("simulate: need 0 <= t_first <= t_end");
     const int ns = static_cast<int>(std::floor((t_end - t_first) / dt_out + 1e-9)) + 1;
@@ -534,8 +536,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
         out[i].tip = per[0][i].tip;
         for (int g = 0; g < ng; ++g)
             for (int j = 0; j < 6; ++j) out[i].load[j] += per[g][i].load[j];
-        if (m.prop.rotation == RotationSense::PlusX)
-            for (int j = 0; j < 6; ++j) out[i].load[j] *= kMirror[j];
+        m.mirrorLoads(out[i].load);
     }
     return out;
 }

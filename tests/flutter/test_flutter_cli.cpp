@@ -20,6 +20,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
+
+#include "../cli/cli_run.hpp"
 
 using namespace whirl;
 using namespace whirl::flutter;
@@ -29,31 +32,20 @@ using nlohmann::json;
 namespace {
 const std::string kSource = WHIRL_SOURCE_DIR;
 
-struct RunResult {
-    int code = -1;
-    std::string out, err;
-};
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 fs::path tmpDir(const std::string& name) {
     const fs::path d = fs::temp_directory_path() / ("whirl_flutter_cli_" + std::to_string(::getpid())) / name;
     fs::create_directories(d);
     return d;
 }
+// the shared runner of the CLI tests (tests/cli/cli_run.hpp) with a blank-separated argument string
+using RunResult = clitest::Result;
 RunResult runWhirl(const std::string& args, const fs::path& dir) {
-    const std::string cmd = std::string(WHIRL_EXE) + " " + args + " > " + (dir / "out.txt").string() + " 2> " +
-                            (dir / "err.txt").string() + " < /dev/null";
-    const int st = std::system(cmd.c_str());
-    RunResult r;
-    r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.out = slurp(dir / "out.txt");
-    r.err = slurp(dir / "err.txt");
-    return r;
+    std::istringstream in(args);
+    std::vector<std::string> v;
+    for (std::string a; in >> a;) v.push_back(a);
+    return clitest::runWhirl(v, dir);
 }
+std::string slurp(const fs::path& p) { return clitest::readFile(p); }
 
 HouboltReedParams hrParams(const std::string& file) {
     const sim::PropellerDefinition p = sim::loadPropeller(file);

@@ -139,6 +139,7 @@ public:
     std::array<double, 6> calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth = 16) const;
 
 private:
+    void ensureSteady() const;  // solveSteady() once, thread-safe
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
