@@ -369,6 +369,15 @@ void runAirframeDescribe(const std::string& file, bool json) {
 
 }  // namespace
 
+std::string exportAirframeStructure(const std::string& file, const std::string& dir) {
+    if (!airframe::isAirframeFile(file)) return "";
+    const AirframeAnalysis a = analyseAirframe(file, std::nullopt);
+    std::filesystem::create_directories(dir);
+    const airframe::ExportedFiles f = airframe::exportModalModel(a.af, a.modes, a.info, dir, dir);
+    spdlog::info("{}: modal model of the airframe exported to {} ({} modes)", file, f.modal_yaml, a.info.size());
+    return f.modal_yaml;
+}
+
 void registerModelCommands(CLI::App& app) {
     {
         auto* c = app.add_subcommand("modes",

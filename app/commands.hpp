@@ -48,6 +48,15 @@ nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string
 // checked before they are written: a non-finite value is never written as a JSON null).
 void requireFinite(const nlohmann::ordered_json& j, const std::string& input, const std::string& path = "");
 
+// MACX between mode m of model file fa and mode m of fb at airspeed V, for each m of `modes` (1-based structural
+// mode numbers; the branch that starts from that mode); method "" = each file's own.
+std::vector<double> macxOfModes(const std::string& fa, const std::string& fb, double V, const std::string& method,
+                                const std::vector<int>& modes);
+
+// A `kind: airframe` file's modal model exported into dir as `whirl modes FILE --out DIR` does; returns the
+// path of its modal.yaml, or "" when `file` is not an airframe file.
+std::string exportAirframeStructure(const std::string& file, const std::string& dir);
+
 // Stability map (`whirl map`): map.csv, boundary.csv, map.json in outdir; returns the JSON.
 nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method,
                                   const std::string& outdir);

@@ -1,5 +1,6 @@
 #include "study.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -65,20 +66,42 @@ const Schema& simulationSchema() {
     return s;
 }
 
+const Schema& thesisModeSchema() {
+    static const Schema s = [] {
+        Schema s("thesis mode", "A thesis reference flutter speed of one structural mode (the per-mode tables of the "
+                                "thesis' aircraft, e.g. Table 5.1).");
+        s.integer("mode", "Structural mode number (1-based, as the structure file's modes)").req().atLeast(1);
+        s.real("v", "m/s", "Thesis flutter speed of this mode").positive();
+        s.boolean("stable", "The thesis found this mode stable in its speed range").def(false);
+        return s;
+    }();
+    return s;
+}
+
 const Schema& caseSchema() {
     static const Schema s = [] {
-        Schema s("case", "One TM set: a blade variant with its scales (thesis §3.3).");
+        Schema s("case", "One flutter analysis with a TM set: a blade variant with its scales and trim (thesis §3.3), or "
+                         "another case's TM set (`tm`) with other analysis options (mask, slipstream).");
         s.text("name", "Name: TM file stem and key in the flutter-speed table (letters, digits, _ and -)").req();
         s.text("label", "Label in tables and plots; default: the name");
-        s.choice("blades", {"rigid", "modal", "chain"}, "Blade representation").req();
+        s.choice("blades", {"rigid", "modal", "chain"}, "Blade representation (required unless `tm` is given)");
+        s.text("tm", "Name of an earlier case whose TM set this analysis uses (no TM set of its own; the TM keys blades, "
+                     "trim, n_modes, k_scale, m_scale, cd_min, unsteady_lift are then not allowed)");
+        s.choice("mask", {"none", "mask1", "mask2", "mask3"},
+                 "TM mask of the axial DOFs x, phi in this analysis (thesis §4.1.4; the attachment key mask)")
+            .def("none");
+        s.boolean("slipstream", "Keep the structure file's slipstream factors w_kk on the airframe aerodynamics behind the "
+                                "propellers (thesis Eq. 2.21 / 5.3); off: they are removed from this analysis")
+            .def(false);
         s.choice("trim", {"windmill", "power", "tq"}, "Trim law of this case (default: the study's trim)");
         s.integer("n_modes", "Blade modes (modal blades); default: simulation.n_modes").atLeast(1).atMost(30);
         s.real("k_scale", "-", "Blade stiffness scale").def(1.0).positive();
         s.real("m_scale", "-", "Blade mass scale (propeller polar inertia kept, thesis §3.1.2)").def(1.0).positive();
         s.real("cd_min", "-", "Profile drag coefficient instead of the propeller file's aero.cd_min").nonNegative();
         s.boolean("unsteady_lift", "Jones-Wagner lift lag per strip for this case (default: simulation.unsteady_lift)");
-        s.real("thesis", "m/s", "Thesis Table 3.4 flutter speed of this case (for the comparison table)").positive();
+        s.real("thesis", "m/s", "Thesis flutter speed of this case (for the comparison table; thesis' own studies only)").positive();
         s.boolean("thesis_stable", "The thesis found this case stable up to 1.4 V_D").def(false);
+        s.objects("thesis_modes", thesisModeSchema(), "Thesis flutter speeds of single modes (listed in flutter.modes)");
         s.boolean("quick", "Part of `whirl run --quick`").def(false);
         return s;
     }();
@@ -91,7 +114,11 @@ const Schema& flutterSchema() {
                                   "the propeller mass removed, I_p,add of the structure file's attachment as a gyroscopic matrix).");
         s.choice("method", {"g", "pk"}, "Flutter method").def("g");
         s.boolean("hr", "Also the structure file's own (Houbolt-Reed) propeller model").def(true);
-        s.real("thesis_hr", "m/s", "Thesis HR flutter speed (Table 3.4)").positive();
+        s.real("thesis_hr", "m/s", "Thesis HR flutter speed (thesis' own studies only)").positive();
+        s.objects("thesis_hr_modes", thesisModeSchema(), "Thesis HR flutter speeds of single modes (listed in modes)");
+        s.reals("modes", "-", "Structural modes (1-based numbers of the structure file) tabulated one by one: flutter speed "
+                              "and frequency of each, and its MACX against the HR analysis at V_D (thesis Table 5.1 form)");
+        s.boolean("hr_slipstream", "The HR analysis keeps the structure file's slipstream factors w_kk").def(false);
         s.real("v_min", "m/s", "Lowest airspeed; default: the structure file's flutter.v_min").positive();
         s.real("v_max", "m/s", "Highest airspeed; default: the structure file's flutter.v_max").positive();
         s.integer("n_speeds", "Airspeeds; default: the structure file's flutter.n_speeds").atLeast(2).atMost(100000);
@@ -175,6 +202,21 @@ std::vector<double> rangeSpeeds(const Record& r, double v_dive) {
     return v;
 }
 
+std::vector<ThesisMode> thesisModes(const Record& r, const std::string& key) {
+    std::vector<ThesisMode> out;
+    const std::vector<Record> list = r.objects(key);
+    std::set<int> seen;
+    for (const Record& t : list) {
+        ThesisMode m;
+        m.mode = t.integer("mode");
+        if (!seen.insert(m.mode).second) t.fail("mode", "given twice", fmt::format("{}", m.mode));
+        if (t.has("v") == t.boolean("stable")) t.fail("v", "give either v (a flutter speed) or stable: true");
+        m.v = t.has("v") ? t.real("v") : NAN;
+        out.push_back(m);
+    }
+    return out;
+}
+
 }  // namespace
 
 const schema::Schema& studyFileSchema() {
@@ -185,8 +227,10 @@ const schema::Schema& studyFileSchema() {
         s.text("name", "Short name of the study").req();
         s.text("description", "Free text").def("");
         s.text("propeller_file", "The propeller model file (`kind: propeller`), relative to this file").req();
-        s.text("structure_file", "The modal model file (`kind: modal`) of the flutter analyses, relative to this file; its "
-                                 "first propeller attachment gives the hub modes and I_p,add");
+        s.text("structure_file", "The structure of the flutter analyses, relative to this file: a modal model file (`kind: "
+                                 "modal`) or an airframe stick model (`kind: airframe`, whose modal model whirl run exports "
+                                 "first, as `whirl modes FILE --out DIR`); its propeller attachments of the study's "
+                                 "propeller get the TM sets");
         s.choice("trim", {"windmill", "power", "tq"}, "Trim law of every case").def("windmill");
         s.object("speeds", speedRangeSchema(), "TM speeds (default 0.2 .. 1.4 V_D in 0.05 V_D, thesis §3.1.3)");
         s.object("pulse", pulseSchema(), "Pulse");
@@ -250,6 +294,29 @@ Study loadStudy(const std::string& path) {
         sc.label = c.has("label") ? c.text("label") : sc.name;
         sc.line = c.line();
         sc.quick = c.boolean("quick");
+        sc.mask = c.text("mask");
+        sc.slipstream = c.boolean("slipstream");
+        sc.thesis_modes = thesisModes(c, "thesis_modes");
+        if (c.has("tm")) {  // another case's TM set
+            sc.tm_of = c.text("tm");
+            const StudyCase* of = nullptr;
+            for (const auto& e : st.cases)
+                if (e.name == sc.tm_of) of = &e;
+            if (!of) c.fail("tm", "not the name of an earlier case", sc.tm_of);
+            if (!of->tm_of.empty()) c.fail("tm", fmt::format("case {} has no TM set of its own (tm: {}): name {}", of->name, of->tm_of, of->tm_of), sc.tm_of);
+            for (const char* k : {"blades", "trim", "n_modes", "k_scale", "m_scale", "cd_min", "unsteady_lift"})
+                if (c.has(k)) c.fail(k, fmt::format("the TM set is case {}'s (tm): its TM keys belong there", sc.tm_of));
+            if (sc.quick && !of->quick) c.fail("quick", fmt::format("case {} whose TM set this uses is not part of --quick", sc.tm_of));
+            sc.config = of->config;
+            if (c.has("thesis")) sc.thesis_v = c.real("thesis");
+            if (c.boolean("thesis_stable")) {
+                if (c.has("thesis")) c.fail("thesis_stable", "give either thesis (a flutter speed) or thesis_stable");
+                sc.thesis_v = NAN;
+            }
+            st.cases.push_back(sc);
+            continue;
+        }
+        if (!c.has("blades")) c.fail("blades", "required (the blade representation of the case's TM set) unless tm names another case's");
         if (c.has("thesis")) sc.thesis_v = c.real("thesis");
         if (c.boolean("thesis_stable")) {
             if (c.has("thesis")) c.fail("thesis_stable", "give either thesis (a flutter speed) or thesis_stable");
@@ -284,6 +351,23 @@ Study loadStudy(const std::string& path) {
     st.steady_loads = fr.text("steady_loads");
     st.hr = fr.boolean("hr");
     if (fr.has("thesis_hr")) st.thesis_hr = fr.real("thesis_hr");
+    st.thesis_hr_modes = thesisModes(fr, "thesis_hr_modes");
+    st.hr_slipstream = fr.boolean("hr_slipstream");
+    {
+        const std::vector<double> modes = fr.reals("modes");
+        for (std::size_t k = 0; k < modes.size(); ++k) {
+            if (!(modes[k] >= 1 && modes[k] == std::floor(modes[k]) && modes[k] < 1e6))
+                fr.failItem("modes", k, "structural mode numbers are integers >= 1", fmt::format("{:g}", modes[k]));
+            st.modes.push_back(static_cast<int>(modes[k]));
+        }
+        auto listed = [&](const std::vector<ThesisMode>& tm, const Record& where, const std::string& key) {
+            for (const auto& t : tm)
+                if (std::find(st.modes.begin(), st.modes.end(), t.mode) == st.modes.end())
+                    where.fail(key, fmt::format("mode {} is not in flutter.modes", t.mode), fmt::format("{}", t.mode));
+        };
+        listed(st.thesis_hr_modes, fr, "thesis_hr_modes");
+        for (std::size_t i = 0; i < st.cases.size(); ++i) listed(st.cases[i].thesis_modes, cases[i], "thesis_modes");
+    }
     st.v_min = fr.has("v_min") ? fr.real("v_min") : 0.0;
     st.v_max = fr.has("v_max") ? fr.real("v_max") : 0.0;
     st.n_speeds = fr.has("n_speeds") ? fr.integer("n_speeds") : 0;
@@ -344,6 +428,7 @@ std::vector<identify::ConfigSpec> studyConfigs(const Study& s, bool quick) {
     std::vector<identify::ConfigSpec> out;
     for (const auto& c : s.cases) {
         if (quick && !c.quick) continue;
+        if (!c.tm_of.empty()) continue;  // another case's TM set
         identify::ConfigSpec cf = c.config;
         if (quick) {
             cf.v = s.quick_v;

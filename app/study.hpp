@@ -5,6 +5,7 @@
 // (docs/model-files.md); every error names the file, the line and the key.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,13 +17,24 @@ namespace whirl::app {
 
 const schema::Schema& studyFileSchema();
 
+// A thesis reference value of one structural mode of a case (the per-mode tables of the thesis' aircraft)
+struct ThesisMode {
+    int mode = 0;                     // structural mode number, 1-based as the structure file's modes
+    double v = NAN;                   // flutter speed (m/s); NaN: stable in the thesis' speed range
+};
+
 struct StudyCase {
-    std::string name;                 // TM file stem, key of the flutter-speed table
+    std::string name;                 // analysis name, key of the flutter-speed table; TM file stem unless tm_of is set
     std::string label;                // for tables and plots
-    identify::ConfigSpec config;      // the TM set
-    std::optional<double> thesis_v;   // thesis Table 3.4 flutter speed (m/s); absent: none; NaN: stable
+    identify::ConfigSpec config;      // the TM set (of tm_of when set)
+    std::string tm_of;                // another case whose TM set this analysis uses (no TM set of its own)
+    std::string mask = "none";        // TM mask of the analysis (attachment key mask; thesis §4.1.4)
+    bool slipstream = false;          // keep the structure file's airframe slipstream factors (w_kk) in this analysis
+    std::optional<double> thesis_v;   // thesis flutter speed (m/s); absent: none; NaN: stable
+    std::vector<ThesisMode> thesis_modes;  // thesis flutter speeds of single modes (flutter.modes)
     bool quick = false;               // part of --quick
     int line = 0;                     // line of the case in the study file
+    const std::string& tmName() const { return tm_of.empty() ? name : tm_of; }
 };
 
 struct StudyMap {
@@ -40,6 +52,9 @@ struct Study {
     std::string steady_loads = "none"; // steady-load term of the TM analyses (attachment key steady_loads)
     bool hr = true;                   // HR reference (the structure file's own propeller attachment)
     std::optional<double> thesis_hr;  // thesis HR flutter speed
+    std::vector<ThesisMode> thesis_hr_modes;  // thesis HR flutter speeds of single modes
+    std::vector<int> modes;           // structural modes tabulated one by one (V_F, f_F, MACX against HR at V_D)
+    bool hr_slipstream = false;       // the HR analysis keeps the structure file's slipstream factors
     double v_min = 0, v_max = 0;      // flutter speeds (m/s)
     int n_speeds = 0;
     std::string map_grid;             // e.g. "omega_theta=40:90:21,omega_psi=40:90:21"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded libFuzzer campaign over Whirl's readers (issue 13, "Keep it that way"; targets in tests/fuzz/).
+# Bounded libFuzzer campaign over Whirl's readers (targets in tests/fuzz/).
 # Configures a clang build folder (build-fuzz/: CC=clang CXX=clang++, -DWHIRL_FUZZ=ON, every library built
 # with -fsanitize=fuzzer-no-link,address,undefined), builds the fuzz targets, runs each on a scratch copy of
 # its seed corpus tests/fuzz/corpus/<target>/ for a bounded time and prints one line per target. Exit 1 when
@@ -10,6 +10,8 @@
 #   WHIRL_FUZZ_TARGETS="fuzz_op4 fuzz_bdf" bash scripts/fuzz.sh
 #   WHIRL_FUZZ_JOBS=N                            # build jobs (default 2)
 #   WHIRL_FUZZ_SEED=N                            # libFuzzer seed (default 0: a random one; CI fixes it)
+#   WHIRL_FUZZ_REPLAY="fuzz_tm_file"             # these targets only replay their corpus (every stored input
+#                                                # once, no mutation): the regression check of past findings
 # Reproduce a finding: build-fuzz/tests/fuzz/<target> build-fuzz/findings/<target>/crash-...
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +22,7 @@ JOBS="${WHIRL_FUZZ_JOBS:-2}"
 SEED="${WHIRL_FUZZ_SEED:-0}"
 ALL_TARGETS="fuzz_propeller_file fuzz_modal_file fuzz_study_file fuzz_csv_matrix fuzz_tm_file fuzz_op4 fuzz_punch fuzz_bdf"
 TARGETS="${WHIRL_FUZZ_TARGETS:-$ALL_TARGETS}"
+REPLAY="${WHIRL_FUZZ_REPLAY:-}"
 # Debian's clang-14 package installs clang-14 / clang++-14 (the unversioned names come with package clang)
 if command -v clang++ >/dev/null; then CC_DEF=clang; CXX_DEF=clang++; else CC_DEF=clang-14; CXX_DEF=clang++-14; fi
 CC_BIN="${WHIRL_FUZZ_CC:-$CC_DEF}"
@@ -29,7 +32,7 @@ command -v "$CXX_BIN" >/dev/null || { echo "fuzz.sh: $CXX_BIN not found (Debian:
 FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
 CC="$CC_BIN" CXX="$CXX_BIN" cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DWHIRL_FUZZ=ON \
   -DWHIRL_BUILD_BENCH=OFF -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" >/dev/null
-cmake --build "$BUILD" -j"$JOBS" --target $TARGETS
+cmake --build "$BUILD" -j"$JOBS" --target $TARGETS $REPLAY
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
@@ -57,6 +60,22 @@ for t in $TARGETS; do
     failed=1
     what=$(grep -m1 -E '^==[0-9]+==ERROR|^SUMMARY|runtime error|uncaught exception|terminate called|deadly signal|timeout|out-of-memory' "$log" || true)
     printf 'fuzz %-20s FAILED (rc %s) %s; input in %s; log %s\n' "$t" "$rc" "${what:-see log}" "$findings" "$log"
+    grep -E 'runtime error|what\(\)|ERROR: AddressSanitizer|ERROR: libFuzzer|#[0-9]+ 0x' "$log" | head -25 >&2 || true
+  fi
+done
+for t in $REPLAY; do
+  seeds="$ROOT/tests/fuzz/corpus/$t"
+  log="$BUILD/fuzz-work/$t.replay.log"
+  mkdir -p "$BUILD/fuzz-work"
+  set +e
+  "$BUILD/tests/fuzz/$t" "$seeds"/* -timeout=10 -rss_limit_mb=2048 >"$log" 2>&1
+  rc=$?
+  set -e
+  if [ "$rc" -eq 0 ]; then
+    printf 'fuzz %-20s ok     replayed %s stored inputs\n' "$t" "$(ls "$seeds" | wc -l)"
+  else
+    failed=1
+    printf 'fuzz %-20s FAILED (rc %s) replaying the stored inputs; log %s\n' "$t" "$rc" "$log"
     grep -E 'runtime error|what\(\)|ERROR: AddressSanitizer|ERROR: libFuzzer|#[0-9]+ 0x' "$log" | head -25 >&2 || true
   fi
 done

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ASan + UBSan build of the test suite (issue 13, "Keep it that way"): a second build folder, build-asan/,
+# ASan + UBSan build of the test suite: a second build folder, build-asan/,
 # compiled by the system gcc with -fsanitize=address,undefined, and a ctest run of the tests built there. Any
 # sanitizer report fails the test it happens in (UBSan halts on the first error, ASan always does; leaks are
 # reported at exit).

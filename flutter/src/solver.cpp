@@ -276,6 +276,10 @@ Root refineFixedPoint(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int m
     r.q = normalised(q0);
     VecXc s;
     MatXc q;
+    // each step is a full eigenvalue solve: give up as soon as the steps stop contracting (three steps in a
+    // row not smaller than 0.9 x the previous one), not only after maxit solves
+    double lastDs = std::numeric_limits<double>::infinity();
+    int stalled = 0;
     for (int it = 1; it <= maxit; ++it) {
         const double omega = std::max(r.s.imag(), 0.0);
         sys.allRoots(omega, s, q);
@@ -296,6 +300,9 @@ Root refineFixedPoint(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int m
             r.converged = true;
             return r;
         }
+        stalled = std::abs(ds) < 0.9 * lastDs ? 0 : stalled + 1;
+        if (stalled >= 3) break;
+        lastDs = std::abs(ds);
     }
     return failed;
 }

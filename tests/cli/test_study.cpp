@@ -199,6 +199,28 @@ std::vector<std::vector<double>> readExport(const fs::path& f) {
     }
     return rows;
 }
+
+// Two uncoupled copies of the 2-DOF pylon (thesis Table 3.1), the second propeller turning the other way (mirror: true).
+std::string twinPylons() {
+    const std::string hub = "      - [0.0, 0.0, 0.0, 0.0]\n      - [{1}, {0}, {3}, {2}]\n      - [{4}, 0.0, {5}, 0.0]\n"
+                            "      - [0.0, 0.0, 0.0, 0.0]\n      - [{6}, 0.0, {7}, 0.0]\n      - [0.0, {6}, 0.0, {7}]\n";
+    auto cols = [&](bool first) {
+        const char* a = first ? "0.85" : "0.0";
+        const char* b = first ? "0.0" : "0.85";
+        return fmt::format(hub, a, "0.0", b, "0.0", first ? "-0.85" : "0.0", first ? "0.0" : "-0.85", first ? "1.0" : "0.0",
+                           first ? "0.0" : "1.0");
+    };
+    const std::string prop = kSource + "/models/propeller.yaml";
+    return "kind: modal\nname: twin\nunits: SI\nstructure:\n  n_modes: 4\n  mode_names: \"theta L, psi L, theta R, psi R\"\n"
+           "  mass: [[34.82, 0, 0, 0], [0, 34.82, 0, 0], [0, 0, 34.82, 0], [0, 0, 0, 34.82]]\n"
+           "  stiffness: [[1.37e5, 0, 0, 0], [0, 1.66e5, 0, 0], [0, 0, 1.37e5, 0], [0, 0, 0, 1.66e5]]\n"
+           "propellers:\n"
+           "  - name: left\n    model: hr\n    propeller_file: " + prop + "\n    added_polar_inertia: 3.093\n    hub_modes:\n" +
+           cols(true) +
+           "  - name: right\n    model: hr\n    propeller_file: " + prop + "\n    rotation: plus_x\n    mirror: true\n"
+           "    added_polar_inertia: 3.093\n    hub_modes:\n" + cols(false) +
+           "flutter: {rho: 1.255, v_min: 28.4, v_max: 198.8, n_speeds: 121, method: g}\n";
+}
 }  // namespace
 
 TEST(Run, QuickStudyEndToEnd) {
@@ -239,7 +261,7 @@ TEST(Run, QuickStudyEndToEnd) {
         }
     }
     EXPECT_GE(rows_checked, 2);
-    EXPECT_NE(row("HR (Houbolt-Reed, Theodorsen lag)").find("138.22"), std::string::npos) << "the thesis' HR value stands beside ours";
+    EXPECT_NE(row("HR (Houbolt-Reed)").find("138.22"), std::string::npos) << "the thesis' HR value stands beside ours";
 
     // the isolated blade at each trim (README "Blade-alone stability"): its own section of the report and of
     // summary.json; the rigid set has no modal blade, the nominal modal blade (three flap modes) is stable
@@ -254,7 +276,9 @@ TEST(Run, QuickStudyEndToEnd) {
     for (const auto& q : s["tm_quality"]) {
         ASSERT_TRUE(q.contains("blade_alone_unstable")) << q;
         EXPECT_EQ(q["blade_alone_computed"].get<bool>(), q["case"] != "tm_rigid") << q;
-        if (q["case"] == "tm_k1") EXPECT_TRUE(q["blade_alone_unstable"].empty()) << q;
+        if (q["case"] == "tm_k1") {
+            EXPECT_TRUE(q["blade_alone_unstable"].empty()) << q;
+        }
     }
 
     // HR: the run's generated model gives the flutter speed of the structure file analysed directly
@@ -270,25 +294,8 @@ TEST(Run, QuickStudyEndToEnd) {
     // each half must flutter exactly as the single pylon, for HR and for the TM set that `whirl run` attaches to
     // both (the same TM file, mirrored for the second): the flutter speeds of the twin study equal the single one's.
     {
-        const std::string hub = "      - [0.0, 0.0, 0.0, 0.0]\n      - [{1}, {0}, {3}, {2}]\n      - [{4}, 0.0, {5}, 0.0]\n"
-                                "      - [0.0, 0.0, 0.0, 0.0]\n      - [{6}, 0.0, {7}, 0.0]\n      - [0.0, {6}, 0.0, {7}]\n";
-        auto cols = [&](bool first) {
-            const char* a = first ? "0.85" : "0.0";
-            const char* b = first ? "0.0" : "0.85";
-            return fmt::format(hub, a, "0.0", b, "0.0", first ? "-0.85" : "0.0", first ? "0.0" : "-0.85", first ? "1.0" : "0.0",
-                               first ? "0.0" : "1.0");
-        };
         const std::string prop = kSource + "/models/propeller.yaml";
-        writeFile(tmp.path() / "twin.yaml",
-                  "kind: modal\nname: twin\nunits: SI\nstructure:\n  n_modes: 4\n  mode_names: \"theta L, psi L, theta R, psi R\"\n"
-                  "  mass: [[34.82, 0, 0, 0], [0, 34.82, 0, 0], [0, 0, 34.82, 0], [0, 0, 0, 34.82]]\n"
-                  "  stiffness: [[1.37e5, 0, 0, 0], [0, 1.66e5, 0, 0], [0, 0, 1.37e5, 0], [0, 0, 0, 1.66e5]]\n"
-                  "propellers:\n"
-                  "  - name: left\n    model: hr\n    propeller_file: " + prop + "\n    added_polar_inertia: 3.093\n    hub_modes:\n" +
-                      cols(true) +
-                  "  - name: right\n    model: hr\n    propeller_file: " + prop + "\n    rotation: plus_x\n    mirror: true\n"
-                  "    added_polar_inertia: 3.093\n    hub_modes:\n" + cols(false) +
-                  "flutter: {rho: 1.255, v_min: 28.4, v_max: 198.8, n_speeds: 121, method: g}\n");
+        writeFile(tmp.path() / "twin.yaml", twinPylons());
         std::string study = readFile(kSource + "/models/study-2dof.yaml");
         study = study.substr(0, study.find("cases:")) +
                 "cases:\n  - {name: tm_rigid, label: \"TM rigid\", blades: rigid, quick: true}\n"
@@ -353,6 +360,92 @@ TEST(Run, QuickStudyEndToEnd) {
     const Result b = runWhirl({"run", "--quick", "--out", out.string(), "--json", "--no-plots"}, tmp.path());
     ASSERT_EQ(b.code, 0) << b.err;
     for (const auto& q : json::parse(b.out)["tm_quality"]) EXPECT_EQ(q["computed"].get<int>(), 0) << q;
+}
+
+// Analyses that share a TM set (`tm:`), masks, and the per-mode table of the thesis' aircraft studies (Table 5.1
+// form: V_F of chosen structural modes and their MACX against HR at V_D), on the 2-DOF pylon. One TM set is
+// identified for three analyses. The masks act on the axial DOFs x and phi only (thesis §4.1.4) and the pylon's
+// hub modes have no x or phi motion, so the masked analyses must give the unmasked flutter speed exactly.
+TEST(Run, SharedTmSetMasksAndPerModeTable) {
+    TempDir tmp;
+    std::string study = readFile(kSource + "/models/study-2dof.yaml");
+    const std::string prop = kSource + "/models/propeller.yaml";
+    study = study.substr(0, study.find("cases:")) +
+            "cases:\n  - {name: tm_rigid, label: \"TM rigid\", blades: rigid, quick: true}\n"
+            "  - {name: tm_rigid_m1, label: \"TM rigid mask 1\", tm: tm_rigid, mask: mask1, quick: true}\n"
+            "  - {name: tm_rigid_m3, label: \"TM rigid mask 3\", tm: tm_rigid, mask: mask3, quick: true}\n"
+            "flutter: {method: g, hr: true, v_min: 28.4, v_max: 198.8, n_speeds: 121, modes: [1, 2],\n"
+            "          thesis_hr_modes: [{mode: 1, v: 138.22}, {mode: 2, stable: true}]}\n"
+            "quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61, map_grid: \"omega_theta=40:100:5,omega_psi=40:100:5\"}\n";
+    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + prop);
+    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+    writeFile(tmp.path() / "study.yaml", study);
+    const fs::path out = tmp.path() / "run";
+    const Result r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"},
+                              tmp.path());
+    ASSERT_EQ(r.code, 0) << r;
+    const json s = json::parse(r.out);
+    // one TM set for the three analyses
+    EXPECT_TRUE(fs::exists(out / "tm/tm_rigid.h5"));
+    EXPECT_FALSE(fs::exists(out / "tm/tm_rigid_m1.h5"));
+    EXPECT_EQ(s["tm_quality"].size(), 1u) << s["tm_quality"];
+    const double v0 = s["flutter_speeds"]["tm_rigid"].get<double>();
+    for (const char* k : {"tm_rigid_m1", "tm_rigid_m3"}) {
+        ASSERT_TRUE(s["flutter_speeds"][k].is_number()) << k;
+        EXPECT_NEAR(s["flutter_speeds"][k].get<double>(), v0, 1e-9 * v0) << k << ": no axial motion, nothing to mask";
+        EXPECT_NE(readFile(out / "models" / (std::string(k) + ".yaml")).find("mask: mask"), std::string::npos) << k;
+    }
+    // per-mode results: the pitch (backward whirl) mode flutters, the yaw (forward whirl) mode does not; each TM mode
+    // against HR's at V_D
+    for (const auto& a : s["analyses"]) {
+        ASSERT_EQ(a["modes"].size(), 2u) << a;
+        const auto& m1 = a["modes"][0];
+        const auto& m2 = a["modes"][1];
+        EXPECT_EQ(m1["mode"], 1);
+        EXPECT_EQ(m2["mode"], 2);
+        ASSERT_TRUE(m1["v_f_m_s"].is_number()) << a;
+        EXPECT_TRUE(m2["v_f_m_s"].is_null()) << a;
+        EXPECT_NEAR(a["v_f_m_s"].get<double>(), m1["v_f_m_s"].get<double>(), 1e-9) << "the first onset is mode 1's";
+        EXPECT_EQ(m1["whirl"], "backward whirl") << a;
+        if (a["analysis"] == "hr") {
+            EXPECT_TRUE(m1["macx_hr_at_v_d"].is_null());
+            EXPECT_EQ(m1["thesis_v_f_m_s"], 138.22);
+            EXPECT_EQ(m2["thesis_v_f_m_s"], "stable");
+        } else {
+            for (const auto* m : {&m1, &m2}) {
+                const double x = (*m)["macx_hr_at_v_d"].get<double>();
+                EXPECT_GT(x, 0.9) << "the TM's whirl modes are HR's: " << a;
+                EXPECT_LE(x, 1.0 + 1e-12) << a;
+            }
+        }
+    }
+    const std::string report = readFile(out / "report.md");
+    EXPECT_NE(report.find("## Flutter speed per mode (thesis Table 5.1 form)"), std::string::npos);
+    EXPECT_NE(report.find("| HR (Houbolt-Reed) | 1 theta |"), std::string::npos) << report;
+
+    // bad input: each names the file, the line and the key
+    struct Bad {
+        std::string from, to, key;
+    };
+    const std::vector<Bad> bad = {
+        {"tm: tm_rigid, mask: mask1", "tm: tm_nothing, mask: mask1", "cases[1].tm"},
+        {"tm: tm_rigid, mask: mask1", "tm: tm_rigid, blades: rigid, mask: mask1", "cases[1].blades"},
+        {"tm: tm_rigid, mask: mask3", "tm: tm_rigid, mask: mask4", "cases[2].mask"},
+        {"{mode: 2, stable: true}", "{mode: 5, stable: true}", "flutter.thesis_hr_modes"},
+        {"{mode: 2, stable: true}", "{mode: 2, v: 120, stable: true}", "flutter.thesis_hr_modes[1].v"},
+        {"modes: [1, 2]", "modes: [1, 2.5]", "flutter.modes[1]"},
+    };
+    for (const auto& b : bad) {
+        std::string t = study;
+        ASSERT_NE(t.find(b.from), std::string::npos) << b.from;
+        t.replace(t.find(b.from), b.from.size(), b.to);
+        const fs::path f = tmp.path() / "bad.yaml";
+        writeFile(f, t);
+        const Result e = runWhirl({"sweep", f.string(), "--out", (tmp.path() / "bad").string()}, tmp.path());
+        EXPECT_EQ(e.code, 2) << b.to << "\n" << e.err;
+        EXPECT_NE(e.err.find(f.string() + ":"), std::string::npos) << e.err;
+        EXPECT_NE(e.err.find("'" + b.key + "'"), std::string::npos) << b.key << ": " << e.err;
+    }
 }
 
 // Issue 6 (thesis Fig. 2.7, SPEC §8 rung 7): `whirl validate` on the default study, two speeds bracketing the
