@@ -11,6 +11,7 @@
 #include "whirl/airframe/airframe_file.hpp"
 #include "whirl/airframe/classify.hpp"
 #include "whirl/airframe/export.hpp"
+#include "whirl/schema.hpp"
 #include "whirl/airframe/modal.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
@@ -374,8 +375,12 @@ std::string exportAirframeStructure(const std::string& file, const std::string& 
     const AirframeAnalysis a = analyseAirframe(file, std::nullopt);
     std::filesystem::create_directories(dir);
     const airframe::ExportedFiles f = airframe::exportModalModel(a.af, a.modes, a.info, dir, dir);
-    spdlog::info("{}: modal model of the airframe exported to {} ({} modes)", file, f.modal_yaml, a.info.size());
-    return f.modal_yaml;
+    // the NASTRAN-format model carries the airframe aerodynamics (its splines name the GRID IDs) when the airframe has any
+    const bool aero = !f.nastran_yaml.empty() && schema::loadYamlFile(f.nastran_yaml)["aero"].IsDefined();
+    const std::string& modal = aero ? f.nastran_yaml : f.modal_yaml;
+    spdlog::info("{}: modal model of the airframe exported to {} ({} modes{})", file, modal, a.info.size(),
+                 aero ? ", with its airframe aerodynamics" : "");
+    return modal;
 }
 
 void registerModelCommands(CLI::App& app) {

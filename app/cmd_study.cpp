@@ -278,6 +278,18 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
         throw InputError(st.structure_file, 0, "propellers",
                          fmt::format("no attachment names the study's propeller file {} (propeller_file): the TM sets would attach nowhere",
                                      st.propeller_file));
+    // the structure's own files (CSV/HDF5 matrices, NASTRAN op4/punch/bdf): referred to where they are (an exported
+    // airframe's are inside the run folder)
+    if (YAML::Node sn = n["structure"]; sn && sn.IsMap())
+        for (const char* k : {"mass_file", "stiffness_file", "damping_file", "op4", "punch", "bdf"})
+            if (sn[k]) {
+                std::string v = sn[k].as<std::string>(), dataset;
+                if (const auto h = v.find(".h5:"); h != std::string::npos) {
+                    dataset = v.substr(h + 3);
+                    v = v.substr(0, h + 3);
+                }
+                sn[k] = relativeTo(resolved(YAML::Node(v)), path) + dataset;
+            }
     std::string aero_note;
     if (YAML::Node aero = n["aero"]; aero && aero.IsMap()) {
         for (const char* k : {"grids_file", "grid_modes_file"})
