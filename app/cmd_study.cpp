@@ -291,12 +291,24 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
                 sn[k] = relativeTo(resolved(YAML::Node(v)), path) + dataset;
             }
     std::string aero_note;
-    if (YAML::Node aero = n["aero"]; aero && aero.IsMap()) {
+    YAML::Node aero = n["aero"];
+    if (slipstream && !(aero && aero.IsMap()))
+        throw InputError(st.file, st.slipstreams_line, "slipstream",
+                         fmt::format("needs airframe aerodynamics (the key aero of the structure {})", st.structure_file));
+    if (aero && aero.IsMap()) {
         for (const char* k : {"grids_file", "grid_modes_file"})
             if (aero[k]) aero[k] = relativeTo(copyInput(resolved(aero[k]), dir), path);
-        if (aero["slipstreams"]) {
-            if (!slipstream) aero.remove("slipstreams");
-            aero_note = slipstream ? "; airframe slipstream factors kept" : "; airframe slipstream factors removed";
+        if (slipstream) {
+            if (!st.slipstreams_yaml.empty()) aero["slipstreams"] = YAML::Load(st.slipstreams_yaml);
+            if (!aero["slipstreams"])
+                throw InputError(st.file, 0, "flutter.slipstreams",
+                                 fmt::format("an analysis has slipstream: true, but neither the study nor the structure {} "
+                                             "(aero.slipstreams) gives the slipstreams",
+                                             st.structure_file));
+            aero_note = "; airframe slipstream factors w_kk on";
+        } else if (aero["slipstreams"]) {
+            aero.remove("slipstreams");
+            aero_note = "; the structure file's airframe slipstream factors removed";
         }
         // one Q(k) cache per slipstream state, shared by the analyses (the DLM's default is one per model file)
         if (aero["kind"] && aero["kind"].as<std::string>() == "dlm" && !(aero["cache"] && aero["cache"].as<std::string>() == "none"))

@@ -8,7 +8,10 @@
 
 #include <fmt/format.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include "whirl/conventions.hpp"
+#include "whirl/dlm/model_input.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/sim/blade.hpp"
@@ -90,8 +93,8 @@ const Schema& caseSchema() {
         s.choice("mask", {"none", "mask1", "mask2", "mask3"},
                  "TM mask of the axial DOFs x, phi in this analysis (thesis §4.1.4; the attachment key mask)")
             .def("none");
-        s.boolean("slipstream", "Keep the structure file's slipstream factors w_kk on the airframe aerodynamics behind the "
-                                "propellers (thesis Eq. 2.21 / 5.3); off: they are removed from this analysis")
+        s.boolean("slipstream", "Slipstream factors w_kk on the airframe aerodynamics behind the propellers (thesis Eq. "
+                                "2.21 / 5.3): flutter.slipstreams, or the structure file's own; off: none in this analysis")
             .def(false);
         s.choice("trim", {"windmill", "power", "tq"}, "Trim law of this case (default: the study's trim)");
         s.integer("n_modes", "Blade modes (modal blades); default: simulation.n_modes").atLeast(1).atMost(30);
@@ -118,7 +121,11 @@ const Schema& flutterSchema() {
         s.objects("thesis_hr_modes", thesisModeSchema(), "Thesis HR flutter speeds of single modes (listed in modes)");
         s.reals("modes", "-", "Structural modes (1-based numbers of the structure file) tabulated one by one: flutter speed "
                               "and frequency of each, and its MACX against the HR analysis at V_D (thesis Table 5.1 form)");
-        s.boolean("hr_slipstream", "The HR analysis keeps the structure file's slipstream factors w_kk").def(false);
+        s.boolean("hr_slipstream", "The HR analysis has the slipstream factors w_kk too").def(false);
+        s.objects("slipstreams", dlm::slipstreamSchema(),
+                  "The propeller slipstreams of the analyses with slipstream: true (the doublet-lattice airframe "
+                  "aerodynamics' key aero.slipstreams, in the structure file's units and aerodynamic frame); default: the "
+                  "structure file's own");
         s.real("v_min", "m/s", "Lowest airspeed; default: the structure file's flutter.v_min").positive();
         s.real("v_max", "m/s", "Highest airspeed; default: the structure file's flutter.v_max").positive();
         s.integer("n_speeds", "Airspeeds; default: the structure file's flutter.n_speeds").atLeast(2).atMost(100000);
@@ -353,6 +360,14 @@ Study loadStudy(const std::string& path) {
     if (fr.has("thesis_hr")) st.thesis_hr = fr.real("thesis_hr");
     st.thesis_hr_modes = thesisModes(fr, "thesis_hr_modes");
     st.hr_slipstream = fr.boolean("hr_slipstream");
+    if (fr.has("slipstreams")) {
+        (void)fr.objects("slipstreams");  // validated by the declaration; kept as YAML for the generated models
+        const YAML::Node node = schema::loadYamlText(st.text, path)["flutter"]["slipstreams"];
+        YAML::Emitter e;
+        e << YAML::Flow << node;
+        st.slipstreams_yaml = e.c_str();
+        st.slipstreams_line = fr.line("slipstreams");
+    }
     {
         const std::vector<double> modes = fr.reals("modes");
         for (std::size_t k = 0; k < modes.size(); ++k) {

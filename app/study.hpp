@@ -55,6 +55,9 @@ struct Study {
     std::vector<ThesisMode> thesis_hr_modes;  // thesis HR flutter speeds of single modes
     std::vector<int> modes;           // structural modes tabulated one by one (V_F, f_F, MACX against HR at V_D)
     bool hr_slipstream = false;       // the HR analysis keeps the structure file's slipstream factors
+    std::string slipstreams_yaml;     // flutter.slipstreams as YAML (structure file units): the DLM slipstreams of the
+                                      // analyses with slipstream: true (replacing the structure file's)
+    int slipstreams_line = 0;
     double v_min = 0, v_max = 0;      // flutter speeds (m/s)
     int n_speeds = 0;
     std::string map_grid;             // e.g. "omega_theta=40:90:21,omega_psi=40:90:21"

@@ -64,22 +64,6 @@ const Schema& splineSchema() {
     return s;
 }
 
-const Schema& slipstreamSchema() {
-    static const Schema s = [] {
-        Schema s("dlm slipstream",
-                 "A propeller slipstream: the boxes whose load point lies in the cylinder of the propeller's diameter "
-                 "downstream of the hub get the factor w_kk of Rodden & Rose (1989), thesis Eq. 2.21 / 5.3, on their "
-                 "pressures.");
-        s.text("name", "Name (e.g. the propeller attachment's)").req();
-        s.reals("hub", "m (SI) | mm", "Hub centre [x, y, z], aerodynamic frame").size(3).req();
-        s.reals("axis", "-", "Downstream direction of the slipstream [x, y, z]").size(3);
-        s.real("diameter", "m (SI) | mm", "Propeller diameter D").req().positive();
-        s.real("thrust_over_q", "m^2 (SI) | mm^2", "Thrust over dynamic pressure T / q_inf").req().nonNegative();
-        s.real("delta_y", "m (SI) | mm", "Width dy of Eq. 2.21 (default 0: the total width of the strips inside)").def(0.0).nonNegative();
-        return s;
-    }();
-    return s;
-}
 
 int integerValue(const Record& r, const std::string& key, std::size_t i, double v) {
     if (!(std::abs(v - std::round(v)) < 1e-9) || std::abs(v) > 2e9)
@@ -165,6 +149,23 @@ void writeCache(const std::string& path, const ModelAero& a) {
 }
 
 }  // namespace
+
+const Schema& slipstreamSchema() {
+    static const Schema s = [] {
+        Schema s("dlm slipstream",
+                 "A propeller slipstream: the boxes whose load point lies in the cylinder of the propeller's diameter "
+                 "downstream of the hub get the factor w_kk of Rodden & Rose (1989), thesis Eq. 2.21 / 5.3, on their "
+                 "pressures.");
+        s.text("name", "Name (e.g. the propeller attachment's)").req();
+        s.reals("hub", "m (SI) | mm", "Hub centre [x, y, z], aerodynamic frame").size(3).req();
+        s.reals("axis", "-", "Downstream direction of the slipstream [x, y, z]").size(3);
+        s.real("diameter", "m (SI) | mm", "Propeller diameter D").req().positive();
+        s.real("thrust_over_q", "m^2 (SI) | mm^2", "Thrust over dynamic pressure T / q_inf").req().nonNegative();
+        s.real("delta_y", "m (SI) | mm", "Width dy of Eq. 2.21 (default 0: the total width of the strips inside)").def(0.0).nonNegative();
+        return s;
+    }();
+    return s;
+}
 
 void addModelKeys(Schema& s) {
     s.real("mach", "-", "kind dlm: free-stream Mach number of the doublet-lattice method (subsonic, 0 <= M < 1)").def(0.0).atLeast(0).less(1);

@@ -27,7 +27,7 @@ if(WHIRL_FUZZ)
   whirl_add_fuzz(fuzz_punch fuzz_punch.cpp whirl_nastran)
   whirl_add_fuzz(fuzz_bdf fuzz_bdf.cpp whirl_nastran)
   # study files: app/study.cpp is part of the `whirl` program, not of a library, so it is compiled in here
-  whirl_add_fuzz(fuzz_study_file fuzz_study_file.cpp whirl_identify whirl_sim whirl_common fmt::fmt spdlog::spdlog)
+  whirl_add_fuzz(fuzz_study_file fuzz_study_file.cpp whirl_identify whirl_sim whirl_dlm whirl_common fmt::fmt spdlog::spdlog)
   target_sources(fuzz_study_file PRIVATE ${PROJECT_SOURCE_DIR}/app/study.cpp)
   target_include_directories(fuzz_study_file PRIVATE ${PROJECT_SOURCE_DIR}/app)
   target_compile_definitions(fuzz_study_file PRIVATE WHIRL_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -29,6 +29,8 @@ namespace whirl::dlm {
 // Declares the DLM keys (mach, k_list, symmetry, surfaces, splines, grids, grid_modes, slipstreams, cache) on
 // the airframe aero schema of the modal model file (its `kind` and `ref_length` are declared there).
 void addModelKeys(schema::Schema& aero);
+// The schema of one `slipstreams` entry (also declared by study files, which add slipstreams per analysis).
+const schema::Schema& slipstreamSchema();
 
 // What the aero record asks for, before the structure's grids are known.
 struct ModelAeroInput {
