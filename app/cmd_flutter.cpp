@@ -388,7 +388,8 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         ordered_json wj = ordered_json::array();
         for (const auto& h : hw)
             wj.push_back({{"propeller", h.propeller}, {"direction", fp.divergence ? std::string("none") : h.direction},
-                          {"circularity", h.circularity}, {"tilt_rad", h.tilt}});
+                          {"circularity", h.circularity}, {"tilt_rad", h.tilt},
+                          {"theta_rad", {h.theta.real(), h.theta.imag()}}, {"psi_rad", {h.psi.real(), h.psi.imag()}}});
         fps.push_back({{"mode", fp.mode + 1}, {"name", modeName(m, fp.mode)}, {"whirl", fp.divergence ? std::string() : whirlText(hw)},
                        {"v_m_s", fp.V}, {"f_hz", fp.f_hz}, {"omega_rad_s", fp.omega}, {"onset", fp.onset}, {"kind", pointKind(fp)},
                        {"below_range", fp.below_range}, {"divergence", fp.divergence}, {"converged", fp.converged},

@@ -222,6 +222,12 @@ const Schema& airframeFileSchema() {
         s.objects("rigid_links", linkSchema(), "Rigid links");
         s.objects("constraints", constraintSchema(), "Single-point constraints (none for a free-free aircraft)");
         s.objects("propellers", propellerNodeSchema(), "Propeller hub nodes");
+        s.text("aero_file",
+               "Airframe aerodynamics of the exported NASTRAN modal model (`whirl modes FILE --out DIR`): a YAML file, relative "
+               "to this file, holding an `aero:` map of a modal file (its splines name this file's node IDs as GRID IDs, lengths "
+               "in this file's units) and optionally a `flutter:` map that replaces the export's default flutter settings; "
+               "copied into DIR/modal-nastran.yaml (the inline modal.yaml carries no grid modes and stays without), e.g. "
+               "models/aircraft/aero-dlm.yaml");
         return s;
     }();
     return s;
@@ -242,6 +248,13 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
     out.units = r.text("units");
     out.n_modes = r.integer("modes");
     out.shift_hz = r.real("shift_hz");
+    if (r.has("aero_file")) {
+        out.aero_file = r.text("aero_file");
+        out.aero_line = r.line("aero_file");
+        const std::filesystem::path fp(out.aero_file);
+        out.aero_path = fp.is_absolute() ? fp.string() : (std::filesystem::path(path).parent_path() / fp).lexically_normal().string();
+        if (!std::filesystem::is_regular_file(out.aero_path)) r.fail("aero_file", "the file does not exist", out.aero_path);
+    }
     const Factors f = factorsOf(out.units);
     Model& m = out.model;
     m.name = out.name;

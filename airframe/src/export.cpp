@@ -8,12 +8,14 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/nastran/bdf.hpp"
 #include "whirl/nastran/op4.hpp"
 #include "whirl/nastran/punch.hpp"
+#include "whirl/schema.hpp"
 
 namespace whirl::airframe {
 namespace fs = std::filesystem;
@@ -106,7 +108,32 @@ std::string formatModalModelYaml(const AirframeFile& af, const ModalResult& r, c
     return o.str();
 }
 
+// The `aero_file` of an airframe file: its text, checked to be a YAML map with `aero` and at most `flutter` besides.
+struct AeroFragment {
+    std::string text;
+    bool has_flutter = false;
+};
+AeroFragment readAeroFragment(const AirframeFile& af) {
+    AeroFragment f;
+    if (af.aero_path.empty()) return f;
+    f.text = schema::readTextFile(af.aero_path);
+    const YAML::Node n = schema::loadYamlText(f.text, af.aero_path);
+    if (!n.IsMap() || !n["aero"] || !n["aero"].IsMap())
+        throw InputError(af.aero_path, 1, "aero", "the airframe's aero_file must be a YAML map with an `aero:` map (a modal "
+                                                  "file's airframe aerodynamics)");
+    for (const auto& kv : n) {
+        const std::string k = kv.first.as<std::string>();
+        if (k != "aero" && k != "flutter")
+            throw InputError(af.aero_path, kv.first.Mark().line + 1, k,
+                             "an aero_file holds only `aero:` and `flutter:` (the rest of the modal file comes from the export)");
+    }
+    f.has_flutter = static_cast<bool>(n["flutter"]);
+    if (f.text.empty() || f.text.back() != '\n') f.text += '\n';
+    return f;
+}
+
 std::string formatNastranModalModelYaml(const AirframeFile& af, const ModalResult& r, const std::string& final_dir) {
+    const AeroFragment aero = readAeroFragment(af);
     const int n_all = static_cast<int>(r.frequency_hz.size());
     const int k0 = r.rigidModeCount();
     std::ostringstream o;
@@ -137,7 +164,11 @@ std::string formatNastranModalModelYaml(const AirframeFile& af, const ModalResul
                 o << fmt::format("      - [{}, {}, {}]\n", num(p.node_axes[i][0]), num(p.node_axes[i][1]), num(p.node_axes[i][2]));
         }
     }
-    o << kFlutterSettings;
+    if (!aero.has_flutter) o << kFlutterSettings;
+    if (!aero.text.empty())
+        o << "# ---- airframe aerodynamics" << (aero.has_flutter ? " and flutter settings" : "") << ": copied from " << af.aero_path
+          << " (the airframe file's aero_file, hash " << hashText(aero.text) << ")\n"
+          << aero.text;
     return o.str();
 }
 

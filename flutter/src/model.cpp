@@ -80,6 +80,8 @@ std::vector<HubWhirl> hubWhirl(const ModalModel& m, const VecXc& shape, double o
         h.propeller = a.name;
         const double n2 = std::norm(th) + std::norm(ps);
         h.tilt = std::sqrt(n2);
+        h.theta = th;
+        h.psi = ps;
         // a tilt below 1e-9 of the largest hub-tilt participation of any mode (per unit modal coordinate) is none
         const double scale = a.phi.bottomRows(2).cwiseAbs().maxCoeff();
         if (!(h.tilt > 1e-9 * scale) || scale == 0.0) {

@@ -2,7 +2,7 @@
 # models/aircraft/make_generic_twin.py (edit the design numbers there and regenerate); README.md beside
 # this file compares its modes with thesis Table A.1.
 #
-# Class (issue 11 §2, SPEC §7): 17 m span, 19 seats, MTOW ~6.2 t, STOL commuter (a Do 228-like layout).
+# Class (thesis §5.1.1): 17 m span, 19 seats, MTOW ~6.2 t, STOL commuter (a Do 228-like layout).
 # Units t-mm-s with x aft, y right, z up, as the thesis' NASTRAN model (so unit and axis alignment of the
 # hub modes / TMs is exercised for real); origin at the nose, fuselage centre line at z = 0.
 # Total mass 6153.0 kg (MTOW mass case: full payload and fuel). Symmetric about the x-z plane.

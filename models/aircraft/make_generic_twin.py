@@ -1,19 +1,29 @@
 #!/usr/bin/env python3
-"""Writes models/aircraft/generic-twin.yaml, the generic high-wing twin-turboprop stick model (kind: airframe).
+"""Writes the generic high-wing twin-turboprop stick models of models/aircraft/ (kind: airframe) and their
+doublet-lattice aerodynamics.
 
 The model is built here from a handful of design numbers (all in SI below, written in t-mm-s) so that the
-sections and masses are traceable; the YAML's header repeats them. Run from the repository root:
+sections and masses are traceable; the YAML's header repeats them. One design table, BASE, gives the
+unmodified aircraft (generic-twin.yaml); the thesis' tuned configurations (thesis §5.1.1) are documented
+deltas of it (VARIANTS: tuned-wf.yaml "Tuned WF", tuned-btf.yaml "Tuned BTF"). aero-dlm.yaml is the
+doublet-lattice wing + HTP of all three (same geometry and node IDs), referred to by the tuned files'
+`aero_file`. Run from the repository root:
 
-    /usr/bin/python3 models/aircraft/make_generic_twin.py > models/aircraft/generic-twin.yaml
+    /usr/bin/python3 models/aircraft/make_generic_twin.py --write      # all four files
+    /usr/bin/python3 models/aircraft/make_generic_twin.py tuned-wf     # one variant on stdout
+    /usr/bin/python3 models/aircraft/make_generic_twin.py tuned-wf '{"mount_k": [4e5, 1.2e5, 2.5e5]}'  # design study
 
 No dependencies beyond the Python standard library.
 """
+import json
 import math
+import os
 import sys
 
 # ---------------------------------------------------------------------------------------------------------
-# design numbers (SI: m, kg, N)
-P = dict(
+# design numbers of the unmodified aircraft (SI: m, kg, N)
+BASE = dict(
+    modes=50,  # modes kept, rigid-body modes included
     # geometry: basic frame x aft (origin at the nose), y right, z up (fuselage centre line at z = 0)
     fus_length=15.0, fus_dx=0.5,
     attach_dx=1.5, attach_dy=0.36, attach_k=(2.0e7, 5.0e7, 8.0e6),  # per fitting, [x, y, z] N/m,
@@ -38,7 +48,51 @@ P = dict(
     fuel_per_side=(0.5, 6.5, 560.0),  # wing y from, y to, mass per side
     engine_m=240.0, engine_I=(25.0, 60.0, 60.0),  # engine + gearbox (about its CG, [Ixx, Iyy, Izz] basic axes)
     nacelle_m=45.0,
+    te_mass=(5.5, 8.5, 0.0, 1.1),  # trailing-edge tuning masses: wing y from, y to, mass per side (kg), x aft of the axis (m)
+    # airframe aerodynamics (doublet lattice, written to aero-dlm.yaml): elastic axis at 35 % chord, HTP chord
+    wing_ea_chord=0.35, htp_chord=1.3, dlm_n_chord=6,
 )
+
+
+# the tuning factors (see VARIANTS)
+WF_MOUNT_SCALE = 0.105
+BTF_BENDING_SCALE, BTF_TORSION_SCALE, BTF_TE_MASS = 2.0, 0.85, (5.5, 8.5, 60.0, 1.1)
+P = dict(BASE)  # the design table in use (main() reads it)
+
+
+def scaled(key, factor):
+    return tuple(v * factor for v in BASE[key])
+
+
+# The tuned configurations: deltas of BASE, each with the reason and the result it was tuned for (HR propellers
+# of models/propeller.yaml at windmilling, the doublet-lattice wing + HTP of aero-dlm.yaml, rho 1.255 kg/m^3,
+# Mach 0, g-method; V_D = 142 m/s, 1.4 V_D = 198.8 m/s, thesis §5.1-5.4).
+VARIANTS = {
+    'generic-twin': dict(delta={}, aero=False, title='unmodified configuration', how=[]),
+    'tuned-wf': dict(
+        delta=dict(modes=30, mount_k=scaled('mount_k', WF_MOUNT_SCALE)),
+        aero=True, title='"Tuned WF" (thesis §5.1.1)',
+        how=['all shock-mount stiffnesses (kx, ky, kz of all four mounts of both engines) x {mount:g}:',
+             'per mount {kx:.4g} / {ky:.4g} / {kz:.4g} N/m (base 4e6 / 1.2e6 / 2.5e6), symmetric; nothing else changed.',
+             'The engine-on-mount pitch/yaw modes drop from 9.4 / 20.3 Hz to 3.3-3.7 Hz (modes 7-10) and become',
+             'backward whirl modes; HR gives flutter of the antisymmetric one (mode 8) before the symmetric one',
+             '(mode 7), both inside 1.4 V_D, as the thesis\' modes 9 (antisymmetric, HR 124.81 m/s) and 10',
+             '(symmetric, 158.77 m/s), Table 5.1. Mount factor vs HR flutter speeds (antisym. / sym., m/s, wing DLM):',
+             '0.10: 119 / 137; 0.11: 132 / 152; 0.12: 146 / 167; 0.15: 187 / none; base: none up to 200.',
+             '30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.']),
+    'tuned-btf': dict(
+        delta=dict(modes=30, wing_EI_out=scaled('wing_EI_out', BTF_BENDING_SCALE), wing_GJ=scaled('wing_GJ', BTF_TORSION_SCALE),
+                   te_mass=BTF_TE_MASS),
+        aero=True, title='"Tuned BTF" (thesis §5.1.1)',
+        how=['wing out-of-plane bending stiffness EI_out x {bend:g}, torsional stiffness GJ x {tors:g} (all three wing',
+             'sections), trailing-edge masses {tem:g} kg per side on the outer wing (y {te0:g}-{te1:g} m, {tedx:g} m aft of the',
+             'elastic axis); mounts as the base. Symmetric wing bending rises from 5.5 to 6.6 Hz, the symmetric',
+             'torsion (engine pitch on the wing) falls from 7.6 to 7.4 Hz: the two couple into symmetric',
+             'bending-torsion flutter of the torsion branch inside 1.4 V_D (thesis: mode 11 at 159.84 m/s, Table 5.2);',
+             'the whirl modes stay stable. Tried (EI x, GJ x, kg): (2.0, 0.8, 50): 154 m/s; (2.0, 0.8, 60): 151;',
+             '(1.5, 0.7, 40): wing in-plane mode at 170; (2.0, 0.5, 30) and (2.5, 0.6, 80): torsion below bending, no flutter.',
+             '30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.']),
+}
 # reference propeller (models/propeller.yaml, `whirl describe`): 5 blades of 1.542 kg, blades' polar inertia
 # 3.597 kg m^2, transverse 1.80 kg m^2; the hub carries no mass there. Spinner, hub and pitch mechanism: 35 kg.
 PROP = dict(blades_m=5 * 1.542, blades_Ip=3.597, blades_It=1.7985, hub_m=35.0, hub_Ip=0.6, hub_It=0.5)
@@ -48,7 +102,8 @@ def rect(ea_scale, ei_y, ei_z, gj, m):
     return dict(EA=ea_scale, EI_y=ei_y, EI_z=ei_z, GJ=gj, mass=m)
 
 
-def main(out):
+def main(out, variant='generic-twin', aero_out=None):
+    V = VARIANTS[variant]
     nodes, beams, masses, springs, links, sections = [], [], [], [], [], []
     ids = dict(node=0, elem=0)
 
@@ -126,6 +181,11 @@ def main(out):
             mm = fm / len(fuel_nodes)
             c = P['chord']
             mass(n, mm, 'wing' + sfx, (0.1 * c, 0, 0), [[mm * 0.01, 0, 0], [0, mm * c * c / 14, 0], [0, 0, mm * c * c / 14]])
+        t0, t1, tm, tdx = P['te_mass']
+        te_nodes = [pts[j] for j in range(len(pts)) if t0 - 1e-9 <= ys[j] <= t1 + 1e-9]
+        if tm > 0:
+            for n in te_nodes:
+                mass(n, tm / len(te_nodes), 'wing' + sfx, (tdx, 0, 0))
         # ailerons on a control-rod spring (z) behind the outer wing: hinge point rigidly linked to the wing node,
         # the aileron's mass node coincident with it (springs join coincident nodes: rigid-body motion stays free)
         ja = int(round(P['aileron_y'] / P['wing_dy']))
@@ -177,6 +237,7 @@ def main(out):
     for side, sfx in ((1, '_right'), (-1, '_left')):
         pts = [hc] + [node(P['htp_x'], side * j * P['htp_dy'], P['htp_z']) for j in range(1, nh + 1)]
         line(pts, 'htp', (1, 0, 0), 'htp' + sfx)
+        side_nodes[('htp', side)] = pts
         mass(pts[-1], 6.0, 'htp' + sfx)
     section('vtp', P['vtp_EI_out'], P['vtp_EI_in'], P['vtp_GJ'], P['vtp_m_per_len'], b_max=0.2)
     (xr, zr), (xt, zt) = P['vtp_root'], P['vtp_tip']
@@ -193,10 +254,23 @@ def main(out):
             total += mpl * math.dist(pos[a_], pos[b_])
     w = out.write
     w(HEADER.format(total=total, **{k: v for k, v in P.items() if not isinstance(v, (tuple, list))}))
-    w('kind: airframe\nname: generic-twin\n')
+    if V['how']:
+        t0, t1, tm, tdx = P['te_mass']
+        w(f'#\n# {V["title"]}: generic-twin.yaml with these changes (VARIANTS in the generator):\n')
+        for ln in V['how']:
+            w('#   ' + ln.format(mount=WF_MOUNT_SCALE, kx=P['mount_k'][0], ky=P['mount_k'][1], kz=P['mount_k'][2],
+                                  bend=BTF_BENDING_SCALE, tors=BTF_TORSION_SCALE, tem=tm, te0=t0, te1=t1, tedx=tdx) + '\n')
+        w('#   Flutter: `whirl modes THIS --out DIR`, then `whirl flutter DIR/modal-nastran.yaml --out DIR/flutter`\n'
+          '#   (aero_file: aero-dlm.yaml is copied into the export); results in README.md beside this file.\n')
+    w(f'kind: airframe\nname: {variant}\n')
     w('description: >-\n  Generic high-wing twin-turboprop commuter (19 seats, MTOW mass case {:.0f} kg, span {:.1f} m), stick model;\n'
-      '  both propellers clockwise seen from the front, each engine on four shock mounts.\n'.format(total, 2 * P['half_span']))
-    w('units: t-mm-s\nmodes: 50\nshift_hz: 1.0\n')
+      '  both propellers clockwise seen from the front, each engine on four shock mounts{}.\n'.format(
+          total, 2 * P['half_span'], '; ' + V['title'] if V['how'] else ''))
+    w(f'units: t-mm-s\nmodes: {P["modes"]}\nshift_hz: 1.0\n')
+    if V['aero']:
+        w('aero_file: aero-dlm.yaml   # doublet-lattice wing + HTP for the exported modal model (whirl modes --out)\n')
+    if aero_out is not None:
+        writeAero(aero_out, side_nodes)
     mm = lambda v: f'{v * 1e3:.6g}'
     w('nodes:\n')
     for (n, x, y, z) in nodes:
@@ -232,12 +306,55 @@ def main(out):
           '    node_axes: [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]   # P = (forward, left, up)\n')
 
 
+def writeAero(out, side_nodes):
+    """aero-dlm.yaml: doublet-lattice wing and HTP on beam splines through the elastic-axis nodes (t-mm-s)."""
+    c, hc, ea = P['chord'], P['htp_chord'], P['wing_ea_chord']
+    mm = lambda v: f'{v * 1e3:.6g}'
+    wing_ids = side_nodes[-1][::-1] + side_nodes[1][1:]  # left tip over the centre node to the right tip
+    htp_ids = side_nodes[('htp', -1)][::-1] + side_nodes[('htp', 1)][1:]
+    ks = [0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0]
+    nw, nh = 2 * int(round(P['half_span'] / P['wing_dy'])), 2 * int(round(P['htp_half_span'] / P['htp_dy']))
+    w = out.write
+    w(AERO_HEADER.format(c=c, hc=hc, ea=100 * ea, nw=nw, nh=nh, nc=P['dlm_n_chord']))
+    w('aero:\n  kind: dlm\n  mach: 0\n')
+    w(f'  ref_length: {mm(c / 2)}   # b: the wing semichord (mm)\n')
+    w(f'  k_list: [{", ".join(f"{k:g}" for k in ks)}]\n')
+    w('  surfaces:\n')
+    le = P['wing_x'] - ea * c
+    w(f'    - {{name: wing, root_le: [{mm(le)}, {mm(-P["half_span"])}, {mm(P["wing_z"])}], tip_le: [{mm(le)}, {mm(P["half_span"])}, '
+      f'{mm(P["wing_z"])}], root_chord: {mm(c)}, tip_chord: {mm(c)}, n_span: {nw}, n_chord: {P["dlm_n_chord"]}}}\n')
+    hle = P['htp_x'] - ea * hc
+    w(f'    - {{name: htp, root_le: [{mm(hle)}, {mm(-P["htp_half_span"])}, {mm(P["htp_z"])}], tip_le: [{mm(hle)}, '
+      f'{mm(P["htp_half_span"])}, {mm(P["htp_z"])}], root_chord: {mm(hc)}, tip_chord: {mm(hc)}, n_span: {nh}, n_chord: 4}}\n')
+    w('  splines:\n')
+    w(f'    - {{name: wing axis, kind: beam, surface: wing, grids: [{", ".join(map(str, wing_ids))}]}}\n')
+    w(f'    - {{name: htp axis, kind: beam, surface: htp, grids: [{", ".join(map(str, htp_ids))}]}}\n')
+    w('flutter:\n  rho: 1.255\n  v_min: 28.0\n  v_max: 200.0\n  n_speeds: 173\n  method: g\n')
+
+
+AERO_HEADER = """\
+# Doublet-lattice aerodynamics of the generic twin (models/aircraft/*.yaml, t-mm-s, x aft, z up). GENERATED by
+# models/aircraft/make_generic_twin.py. An airframe file's `aero_file` names it: `whirl modes FILE --out DIR` copies
+# it into DIR/modal-nastran.yaml, whose splines then name the airframe's node IDs as GRID IDs (README.md here).
+#   wing  full span, flat at the wing's height, chord {c:g} m, leading edge {ea:g} % chord ahead of the elastic axis,
+#         {nw} x {nc} boxes; beam spline through the wing's elastic-axis nodes (left tip, centre node, right tip)
+#   HTP   chord {hc:g} m, {nh} x 4 boxes, beam spline through the HTP nodes; fuselage, VTP, nacelles: no boxes
+#   (the thesis' ZAERO model has CAERO7 wing and empennage panels and BODY7 bodies, thesis §5.1.2).
+# Mach 0; Q(k) on the k list below (cached beside the exported model file).
+# Flutter settings: rho 1.255 kg/m^3, 28-200 m/s in 1 m/s steps. The thesis runs 0-200 m/s and shows its
+# V-g-f from 0.2 V_D = 28.4 m/s (Fig. 5.3); a doublet lattice needs V > 0 (k = omega b / V), and below ~0.15 V_D
+# the modes above 20 Hz reach k > 5, where {nc} chordwise boxes no longer resolve the pressure wave (spurious
+# small negative damping there, shrinking with finer boxes): start at 28 m/s. The k list reaches 200 so that a
+# run from 1 m/s (`--v-range 1:200:200`, mode tracking) stays inside it.
+"""
+
+
 HEADER = """\
 # Generic high-wing twin-turboprop commuter: airframe stick model (kind: airframe). GENERATED by
 # models/aircraft/make_generic_twin.py (edit the design numbers there and regenerate); README.md beside
 # this file compares its modes with thesis Table A.1.
 #
-# Class (issue 11 §2, SPEC §7): 17 m span, 19 seats, MTOW ~6.2 t, STOL commuter (a Do 228-like layout).
+# Class (thesis §5.1.1): 17 m span, 19 seats, MTOW ~6.2 t, STOL commuter (a Do 228-like layout).
 # Units t-mm-s with x aft, y right, z up, as the thesis' NASTRAN model (so unit and axis alignment of the
 # hub modes / TMs is exercised for real); origin at the nose, fuselage centre line at z = 0.
 # Total mass {total:.1f} kg (MTOW mass case: full payload and fuel). Symmetric about the x-z plane.
@@ -272,8 +389,29 @@ HEADER = """\
 # (forward, left, up), so node_axes = diag(-1, -1, 1) (v_P = R v_basic).
 """
 
+def build(variant, overrides=None):
+    P.clear()
+    P.update(BASE)
+    P.update(VARIANTS[variant]['delta'])
+    P.update(overrides or {})
+
+
 if __name__ == '__main__':
-    if len(sys.argv) > 1:  # design studies: a JSON object of overrides, e.g. '{"mount_k": [3e6, 2e6, 2e6]}'
-        import json
-        P.update(json.loads(sys.argv[1]))
-    main(sys.stdout)
+    args = sys.argv[1:]
+    if args == ['--write']:
+        here = os.path.dirname(os.path.abspath(__file__))
+        for v in VARIANTS:
+            build(v)
+            with open(os.path.join(here, v + '.yaml'), 'w') as f:
+                if v == 'generic-twin':
+                    with open(os.path.join(here, 'aero-dlm.yaml'), 'w') as fa:
+                        main(f, v, fa)
+                else:
+                    main(f, v)
+        sys.exit(0)
+    variant = args.pop(0) if args and not args[0].startswith('{') else 'generic-twin'
+    if variant not in VARIANTS:
+        sys.exit(f'make_generic_twin.py: unknown variant {variant!r} (one of {", ".join(VARIANTS)})')
+    # design studies: a JSON object of overrides, e.g. '{"mount_k": [3e6, 2e6, 2e6]}'
+    build(variant, json.loads(args[0]) if args else None)
+    main(sys.stdout, variant)

@@ -8,8 +8,8 @@ whirl_add_test(test_airframe whirl_airframe TIMEOUT 900
   test_airframe_file.cpp)
 target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_flutter fmt::fmt)
 
-# `whirl modes` / `whirl describe` on models/aircraft/ (the real binary)
-add_executable(test_airframe_cli test_airframe_cli.cpp)
+# `whirl modes` / `whirl describe` on models/aircraft/ and `whirl flutter` on the tuned configurations (the real binary)
+add_executable(test_airframe_cli test_airframe_cli.cpp test_tuned_aircraft.cpp)
 target_link_libraries(test_airframe_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_airframe_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_airframe_cli whirl)

@@ -39,6 +39,10 @@ struct AirframeFile {
     double shift_hz = 1.0;    // spectral shift of the eigensolver (ModalOptions::shift_hz)
     Model model;              // SI, filled 1:1 from the file
     std::vector<PropellerNode> propellers;
+    // `aero_file`: airframe aerodynamics (and optional flutter settings) for the exported NASTRAN modal file
+    std::string aero_file;    // as written (relative to the file); empty: none
+    std::string aero_path;    // resolved against the file's folder; empty: none
+    int aero_line = 0;
     std::vector<std::string> section_names;  // per beam of model.beams: the section it uses
 };
 

@@ -42,10 +42,13 @@ struct ModalModel {
 // 2 Im(theta conj(psi)) / (|theta|^2 + |psi|^2) times the sign of the rotation about x_P (for omega = Im s > 0):
 // +1 a circle in the propeller's rotation sense (forward whirl), -1 against it (backward whirl), 0 a straight
 // line (no whirl). direction: "forward" / "backward" (|circularity| >= 0.2), "planar", or "none" when the mode
-// does not tilt this hub. tilt: the hub tilt amplitude sqrt(|theta|^2 + |psi|^2) of the unit-norm shape (rad).
+// does not tilt this hub. tilt: the hub tilt amplitude sqrt(|theta|^2 + |psi|^2) of the unit-norm shape (rad);
+// theta, psi: the complex hub pitch and yaw themselves (frame P), whose phases between propellers tell a symmetric
+// from an antisymmetric mode (thesis §5.3.1: both shafts deflected upwards at once, or one up, one down).
 struct HubWhirl {
     std::string propeller, direction;
     double circularity = 0.0, tilt = 0.0;
+    cdouble theta{0.0, 0.0}, psi{0.0, 0.0};
 };
 std::vector<HubWhirl> hubWhirl(const ModalModel& m, const VecXc& shape, double omega);
 
