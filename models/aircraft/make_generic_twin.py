@@ -57,6 +57,9 @@ BASE = dict(
 # the tuning factors (see VARIANTS)
 WF_MOUNT_SCALE = 0.105
 BTF_BENDING_SCALE, BTF_TORSION_SCALE, BTF_TE_MASS = 2.0, 0.85, (5.5, 8.5, 60.0, 1.1)
+# what the tuning gave (g-method, models/propeller.yaml of December 2026; README.md has both methods): recorded in
+# the headers; tests/airframe/test_tuned_aircraft.cpp checks the kinds, not these speeds
+TUNED_RESULTS = dict(v_in=129.2, v_anti=145.8, v_btf=159.1)
 P = dict(BASE)  # the design table in use (main() reads it)
 
 
@@ -74,11 +77,13 @@ VARIANTS = {
         aero=True, title='"Tuned WF" (thesis §5.1.1)',
         how=['all shock-mount stiffnesses (kx, ky, kz of all four mounts of both engines) x {mount:g}:',
              'per mount {kx:.4g} / {ky:.4g} / {kz:.4g} N/m (base 4e6 / 1.2e6 / 2.5e6), symmetric; nothing else changed.',
-             'The engine-on-mount pitch/yaw modes drop from 9.4 / 20.3 Hz to 3.3-3.7 Hz (modes 7-10) and become',
-             'backward whirl modes; HR gives flutter of the antisymmetric one (mode 8) before the symmetric one',
-             '(mode 7), both inside 1.4 V_D, as the thesis\' modes 9 (antisymmetric, HR 124.81 m/s) and 10',
-             '(symmetric, 158.77 m/s), Table 5.1. Mount factor vs HR flutter speeds (antisym. / sym., m/s, wing DLM):',
-             '0.10: 119 / 137; 0.11: 132 / 152; 0.12: 146 / 167; 0.15: 187 / none; base: none up to 200.',
+             'The four engine-on-mount modes (base 9.4, 20.3 and 26-29 Hz) drop to 3.4-3.6 Hz (modes 7-10: symmetric',
+             'yaw, antisymmetric yaw + pitch, antisymmetric pitch + yaw, symmetric pitch); two of them become',
+             'backward whirl modes unstable inside 1.4 V_D: branch 8 with both hubs pitching in phase (what the',
+             'thesis calls the symmetric whirl mode, its mode 10) at {v_in:g} m/s, branch 7 with the hubs in anti-phase',
+             '(the antisymmetric one, mode 9) at {v_anti:g} m/s (wing + HTP DLM). The thesis has the antisymmetric one',
+             'first (Table 5.1, HR 124.81 / 158.77 m/s). Mount factor vs HR flutter speeds (in-phase / anti-phase, m/s;',
+             'wing DLM only): 0.10: 119 / 137; 0.11: 132 / 152; 0.12: 146 / 167; 0.15: 187 / none; base: none up to 200.',
              '30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.']),
     'tuned-btf': dict(
         delta=dict(modes=30, wing_EI_out=scaled('wing_EI_out', BTF_BENDING_SCALE), wing_GJ=scaled('wing_GJ', BTF_TORSION_SCALE),
@@ -88,9 +93,11 @@ VARIANTS = {
              'sections), trailing-edge masses {tem:g} kg per side on the outer wing (y {te0:g}-{te1:g} m, {tedx:g} m aft of the',
              'elastic axis); mounts as the base. Symmetric wing bending rises from 5.5 to 6.6 Hz, the symmetric',
              'torsion (engine pitch on the wing) falls from 7.6 to 7.4 Hz: the two couple into symmetric',
-             'bending-torsion flutter of the torsion branch inside 1.4 V_D (thesis: mode 11 at 159.84 m/s, Table 5.2);',
+             'bending-torsion flutter of the torsion branch (mode 12) at {v_btf:g} m/s inside 1.4 V_D (thesis: mode 11 at',
+             '159.84 m/s, Table 5.2);',
              'the whirl modes stay stable. Tried (EI x, GJ x, kg): (2.0, 0.8, 50): 154 m/s; (2.0, 0.8, 60): 151;',
-             '(1.5, 0.7, 40): wing in-plane mode at 170; (2.0, 0.5, 30) and (2.5, 0.6, 80): torsion below bending, no flutter.',
+             '(1.5, 0.5, 80): 122; (1.5, 0.7, 40): a wing in-plane branch with whirl at 170; (2.0, 0.5, 30) and (2.5, 0.6, 80):',
+             'torsion below bending, no flutter.',
              '30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.']),
 }
 # reference propeller (models/propeller.yaml, `whirl describe`): 5 blades of 1.542 kg, blades' polar inertia
@@ -259,7 +266,8 @@ def main(out, variant='generic-twin', aero_out=None):
         w(f'#\n# {V["title"]}: generic-twin.yaml with these changes (VARIANTS in the generator):\n')
         for ln in V['how']:
             w('#   ' + ln.format(mount=WF_MOUNT_SCALE, kx=P['mount_k'][0], ky=P['mount_k'][1], kz=P['mount_k'][2],
-                                  bend=BTF_BENDING_SCALE, tors=BTF_TORSION_SCALE, tem=tm, te0=t0, te1=t1, tedx=tdx) + '\n')
+                                  bend=BTF_BENDING_SCALE, tors=BTF_TORSION_SCALE, tem=tm, te0=t0, te1=t1, tedx=tdx,
+                                  **TUNED_RESULTS) + '\n')
         w('#   Flutter: `whirl modes THIS --out DIR`, then `whirl flutter DIR/modal-nastran.yaml --out DIR/flutter`\n'
           '#   (aero_file: aero-dlm.yaml is copied into the export); results in README.md beside this file.\n')
     w(f'kind: airframe\nname: {variant}\n')

@@ -41,9 +41,11 @@
 #   sections), trailing-edge masses 60 kg per side on the outer wing (y 5.5-8.5 m, 1.1 m aft of the
 #   elastic axis); mounts as the base. Symmetric wing bending rises from 5.5 to 6.6 Hz, the symmetric
 #   torsion (engine pitch on the wing) falls from 7.6 to 7.4 Hz: the two couple into symmetric
-#   bending-torsion flutter of the torsion branch inside 1.4 V_D (thesis: mode 11 at 159.84 m/s, Table 5.2);
+#   bending-torsion flutter of the torsion branch (mode 12) at 159.1 m/s inside 1.4 V_D (thesis: mode 11 at
+#   159.84 m/s, Table 5.2);
 #   the whirl modes stay stable. Tried (EI x, GJ x, kg): (2.0, 0.8, 50): 154 m/s; (2.0, 0.8, 60): 151;
-#   (1.5, 0.7, 40): wing in-plane mode at 170; (2.0, 0.5, 30) and (2.5, 0.6, 80): torsion below bending, no flutter.
+#   (1.5, 0.5, 80): 122; (1.5, 0.7, 40): a wing in-plane branch with whirl at 170; (2.0, 0.5, 30) and (2.5, 0.6, 80):
+#   torsion below bending, no flutter.
 #   30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.
 #   Flutter: `whirl modes THIS --out DIR`, then `whirl flutter DIR/modal-nastran.yaml --out DIR/flutter`
 #   (aero_file: aero-dlm.yaml is copied into the export); results in README.md beside this file.

@@ -39,11 +39,13 @@
 # "Tuned WF" (thesis §5.1.1): generic-twin.yaml with these changes (VARIANTS in the generator):
 #   all shock-mount stiffnesses (kx, ky, kz of all four mounts of both engines) x 0.105:
 #   per mount 4.2e+05 / 1.26e+05 / 2.625e+05 N/m (base 4e6 / 1.2e6 / 2.5e6), symmetric; nothing else changed.
-#   The engine-on-mount pitch/yaw modes drop from 9.4 / 20.3 Hz to 3.3-3.7 Hz (modes 7-10) and become
-#   backward whirl modes; HR gives flutter of the antisymmetric one (mode 8) before the symmetric one
-#   (mode 7), both inside 1.4 V_D, as the thesis' modes 9 (antisymmetric, HR 124.81 m/s) and 10
-#   (symmetric, 158.77 m/s), Table 5.1. Mount factor vs HR flutter speeds (antisym. / sym., m/s, wing DLM):
-#   0.10: 119 / 137; 0.11: 132 / 152; 0.12: 146 / 167; 0.15: 187 / none; base: none up to 200.
+#   The four engine-on-mount modes (base 9.4, 20.3 and 26-29 Hz) drop to 3.4-3.6 Hz (modes 7-10: symmetric
+#   yaw, antisymmetric yaw + pitch, antisymmetric pitch + yaw, symmetric pitch); two of them become
+#   backward whirl modes unstable inside 1.4 V_D: branch 8 with both hubs pitching in phase (what the
+#   thesis calls the symmetric whirl mode, its mode 10) at 129.2 m/s, branch 7 with the hubs in anti-phase
+#   (the antisymmetric one, mode 9) at 145.8 m/s (wing + HTP DLM). The thesis has the antisymmetric one
+#   first (Table 5.1, HR 124.81 / 158.77 m/s). Mount factor vs HR flutter speeds (in-phase / anti-phase, m/s;
+#   wing DLM only): 0.10: 119 / 137; 0.11: 132 / 152; 0.12: 146 / 167; 0.15: 187 / none; base: none up to 200.
 #   30 modes kept (thesis Fig. 5.3 analyses the first 30): the DLM boxes resolve them above 0.2 V_D.
 #   Flutter: `whirl modes THIS --out DIR`, then `whirl flutter DIR/modal-nastran.yaml --out DIR/flutter`
 #   (aero_file: aero-dlm.yaml is copied into the export); results in README.md beside this file.

@@ -233,3 +233,29 @@ TEST(TunedAircraft, TunedWfModeTrackingTakesEveryRootOnce) {
         }
     }
 }
+
+// A bad aero_file is an input error (exit 2) naming the file, the key and the rule.
+TEST(TunedAircraft, BadAeroFileExitsTwoNamingFileAndKey) {
+    TempDir tmp;
+    std::string t = readFile(kDir + "tuned-wf.yaml");
+    const std::string rel = "propeller_file: ../propeller.yaml";
+    for (auto p = t.find(rel); p != std::string::npos; p = t.find(rel)) t.replace(p, rel.size(), "propeller_file: " + kSource + "/models/propeller.yaml");
+    const std::string key = "aero_file: aero-dlm.yaml";
+    const auto at = t.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const fs::path af = tmp.path() / "wf.yaml";
+    writeFile(af, t);  // aero-dlm.yaml is not beside this copy
+    auto r = runWhirl({"modes", af.string(), "--out", (tmp.path() / "x").string()}, tmp.path());
+    EXPECT_EQ(r.code, 2) << r;
+    EXPECT_NE(r.err.find(af.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("key 'aero_file'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+    // a fragment with a key the export writes itself
+    writeFile(tmp.path() / "aero-dlm.yaml", readFile(kDir + "aero-dlm.yaml") + "propellers: []\n");
+    r = runWhirl({"modes", af.string(), "--out", (tmp.path() / "y").string()}, tmp.path());
+    EXPECT_EQ(r.code, 2) << r;
+    EXPECT_NE(r.err.find((tmp.path() / "aero-dlm.yaml").string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("key 'propellers'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("holds only `aero:` and `flutter:`"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(tmp.path() / "y" / "modal-nastran.yaml"));
+}
