@@ -250,7 +250,6 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
     out.shift_hz = r.real("shift_hz");
     if (r.has("aero_file")) {
         out.aero_file = r.text("aero_file");
-        out.aero_line = r.line("aero_file");
         const std::filesystem::path fp(out.aero_file);
         out.aero_path = fp.is_absolute() ? fp.string() : (std::filesystem::path(path).parent_path() / fp).lexically_normal().string();
         if (!std::filesystem::is_regular_file(out.aero_path)) r.fail("aero_file", "the file does not exist", out.aero_path);

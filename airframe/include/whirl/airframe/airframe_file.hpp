@@ -42,7 +42,6 @@ struct AirframeFile {
     // `aero_file`: airframe aerodynamics (and optional flutter settings) for the exported NASTRAN modal file
     std::string aero_file;    // as written (relative to the file); empty: none
     std::string aero_path;    // resolved against the file's folder; empty: none
-    int aero_line = 0;
     std::vector<std::string> section_names;  // per beam of model.beams: the section it uses
 };
 
