@@ -76,7 +76,7 @@ VARIANTS = {
         delta=dict(modes=30, mount_k=scaled('mount_k', WF_MOUNT_SCALE)),
         aero=True, title='"Tuned WF" (thesis §5.1.1)',
         how=['all shock-mount stiffnesses (kx, ky, kz of all four mounts of both engines) x {mount:g}:',
-             'per mount {kx:.4g} / {ky:.4g} / {kz:.4g} N/m (base 4e6 / 1.2e6 / 2.5e6), symmetric; nothing else changed.',
+             'per mount {kx:.4g} / {ky:.4g} / {kz:.4g} N/m (base {bkx:.4g} / {bky:.4g} / {bkz:.4g}), symmetric; nothing else changed.',
              'The four engine-on-mount modes (base 9.4, 20.3 and 26-29 Hz) drop to 3.4-3.6 Hz (modes 7-10: symmetric',
              'yaw, antisymmetric yaw + pitch, antisymmetric pitch + yaw, symmetric pitch); two of them become',
              'backward whirl modes unstable inside 1.4 V_D: branch 8 with both hubs pitching in phase (what the',
@@ -266,6 +266,7 @@ def main(out, variant='generic-twin', aero_out=None):
         w(f'#\n# {V["title"]}: generic-twin.yaml with these changes (VARIANTS in the generator):\n')
         for ln in V['how']:
             w('#   ' + ln.format(mount=WF_MOUNT_SCALE, kx=P['mount_k'][0], ky=P['mount_k'][1], kz=P['mount_k'][2],
+                                  bkx=BASE['mount_k'][0], bky=BASE['mount_k'][1], bkz=BASE['mount_k'][2],
                                   bend=BTF_BENDING_SCALE, tors=BTF_TORSION_SCALE, tem=tm, te0=t0, te1=t1, tedx=tdx,
                                   **TUNED_RESULTS) + '\n')
         w('#   Flutter: `whirl modes THIS --out DIR`, then `whirl flutter DIR/modal-nastran.yaml --out DIR/flutter`\n'

@@ -38,7 +38,7 @@
 #
 # "Tuned WF" (thesis §5.1.1): generic-twin.yaml with these changes (VARIANTS in the generator):
 #   all shock-mount stiffnesses (kx, ky, kz of all four mounts of both engines) x 0.105:
-#   per mount 4.2e+05 / 1.26e+05 / 2.625e+05 N/m (base 4e6 / 1.2e6 / 2.5e6), symmetric; nothing else changed.
+#   per mount 4.2e+05 / 1.26e+05 / 2.625e+05 N/m (base 4e+06 / 1.2e+06 / 2.5e+06), symmetric; nothing else changed.
 #   The four engine-on-mount modes (base 9.4, 20.3 and 26-29 Hz) drop to 3.4-3.6 Hz (modes 7-10: symmetric
 #   yaw, antisymmetric yaw + pitch, antisymmetric pitch + yaw, symmetric pitch); two of them become
 #   backward whirl modes unstable inside 1.4 V_D: branch 8 with both hubs pitching in phase (what the
