@@ -351,10 +351,11 @@ AERO_HEADER = """\
 #   (the thesis' ZAERO model has CAERO7 wing and empennage panels and BODY7 bodies, thesis §5.1.2).
 # Mach 0; Q(k) on the k list below (cached beside the exported model file).
 # Flutter settings: rho 1.255 kg/m^3, 28-200 m/s in 1 m/s steps. The thesis runs 0-200 m/s and shows its
-# V-g-f from 0.2 V_D = 28.4 m/s (Fig. 5.3); a doublet lattice needs V > 0 (k = omega b / V), and below ~0.15 V_D
-# the modes above 20 Hz reach k > 5, where {nc} chordwise boxes no longer resolve the pressure wave (spurious
-# small negative damping there, shrinking with finer boxes): start at 28 m/s. The k list reaches 200 so that a
-# run from 1 m/s (`--v-range 1:200:200`, mode tracking) stays inside it.
+# V-g-f from 0.2 V_D = 28.4 m/s (Fig. 5.3); a doublet lattice needs V > 0 (k = omega b / V), and below 20 m/s
+# the roots reach k > 5 (above 15 Hz; every mode below 3 m/s), where {nc} chordwise boxes no longer resolve the
+# pressure wave: spurious small negative damping of several modes between 1 and 20 m/s (onsets and recoveries,
+# narrower with finer boxes), so the range starts at 28 m/s. The k list reaches 200 so that a run from 1 m/s
+# (`--v-range 1:200:200`, mode tracking) stays inside it.
 """
 
 
