@@ -454,6 +454,7 @@ void runStudy(const RunOptions& o) {
         an.push_back(a);
     }
     for (const auto& c : st.cases) {
+        if (o.quick && !c.quick) continue;
         const bool swept_here = std::any_of(sweep.begin(), sweep.end(), [&](const auto& r) { return r.name == c.tmName(); });
         if (!swept_here) continue;  // not part of --quick
         Analysis a;
@@ -634,7 +635,7 @@ void runStudy(const RunOptions& o) {
                      "`flutter/<analysis>/`.\n\n",
                      speeds.back());
     if (!st.modes.empty()) {
-        r << "## Flutter speed per mode" << (thesis_study ? " (thesis Table 5.1 form)" : "") << "\n\n"
+        r << "## Flutter speed per mode" << (thesis_study ? " (thesis Tables 5.1 and 5.2 form)" : "") << "\n\n"
           << "| analysis | mode | V_F (m/s) | f_F (Hz) | whirl | MACX vs HR at V_D | thesis V_F (m/s) | ours / thesis |\n"
              "|---|---|---|---|---|---|---|---|\n";
         for (const auto& a : an)
@@ -681,11 +682,11 @@ void runStudy(const RunOptions& o) {
     const Analysis* rig = find("tm_rigid");
     if (hr && rig) {
         if (std::isfinite(hr->v_f) && std::isfinite(rig->v_f))
-            r << fmt::format("* **TM rigid vs HR.** The rigid-blade TM gives {:.2f} m/s, {:+.1f} % against HR{}. The TM linearises the strip loads about the trimmed operating point "
-                             "including drag and steady lift, and uses quasi-steady strips (no lift deficiency) unless "
-                             "unsteady lift is switched on; HR uses Theodorsen's lift deficiency at the blades' 1/rev reduced "
-                             "frequency (the structure file's `lift_lag`, README \"Houbolt-Reed\") and omits the steady loading by construction (thesis Eq. 2.16-2.19), so the two differ by "
-                             "physics, not error.\n",
+            r << fmt::format("* **TM rigid vs HR.** The rigid-blade TM gives {:.2f} m/s, {:+.1f} % against HR{}. The TM linearises "
+                             "the strip loads about the trimmed operating point including drag and steady lift, and uses "
+                             "quasi-steady strips (no lift deficiency) unless unsteady lift is switched on; HR takes Theodorsen's "
+                             "lift deficiency as the structure file's `lift_lag` says (README \"Houbolt-Reed\") and omits the "
+                             "steady loading by construction (thesis Eq. 2.16-2.19), so the two differ by physics, not error.\n",
                              rig->v_f, 100 * (rig->v_f / hr->v_f - 1),
                              hr->thesis && rig->thesis && std::isfinite(*hr->thesis) && std::isfinite(*rig->thesis)
                                  ? fmt::format(" (thesis: TM rigid {:.2f} vs HR {:.2f}, {:+.1f} %)", *rig->thesis, *hr->thesis,
@@ -766,6 +767,43 @@ void runStudy(const RunOptions& o) {
                                          "\"Houbolt-Reed\").\n",
                                          c.label, fmtVU(x->v_f), fmtVU(y->v_f));
                 }
+    {  // analyses of one TM set that differ in the mask or the slipstream factors: what each changes
+        std::map<std::string, std::vector<const StudyCase*>> byTm;
+        for (const auto& c : st.cases)
+            if (find(c.name)) byTm[c.tmName()].push_back(&c);
+        auto perModes = [&](const Analysis& a) {
+            std::string t;
+            for (int m : st.modes) t += fmt::format("{}{}", t.empty() ? "" : " / ", fmtV(modeOnset(a, m).v_f));
+            return st.modes.empty() ? fmtVU(a.v_f) : t + " m/s";
+        };
+        for (const auto& [tmn, list] : byTm) {
+            std::vector<std::pair<double, const StudyCase*>> masks;
+            for (const StudyCase* c : list)
+                if (!c->slipstream) masks.push_back({find(c->name)->v_f, c});
+            if (masks.size() >= 2) {
+                std::stable_sort(masks.begin(), masks.end(), [](auto& x, auto& y) {
+                    return (std::isfinite(x.first) ? x.first : 1e300) < (std::isfinite(y.first) ? y.first : 1e300);
+                });
+                r << fmt::format("* **Masks (TM set {}).** ", tmn);
+                for (std::size_t i = 0; i < masks.size(); ++i)
+                    r << fmt::format("{}{} ({}): {}", i ? "; " : "", masks[i].second->label, masks[i].second->mask,
+                                     perModes(*find(masks[i].second->name)));
+                r << fmt::format(" (modes {}). Lowest first flutter speed: {}.\n", fmt::join(st.modes, " / "), masks.front().second->label);
+            }
+            for (const StudyCase* c : list) {
+                if (!c->slipstream) continue;
+                for (const StudyCase* b : list)
+                    if (!b->slipstream && b->mask == c->mask) {
+                        const Analysis *x = find(c->name), *y = find(b->name);
+                        r << fmt::format("* **Slipstream factor.** {}: {} with w_kk, {} without", c->label, perModes(*x), perModes(*y));
+                        if (std::isfinite(x->v_f) && std::isfinite(y->v_f))
+                            r << fmt::format(" (first onset {:+.2f} %)", 100 * (x->v_f / y->v_f - 1));
+                        r << ".\n";
+                        break;
+                    }
+            }
+        }
+    }
     {  // maps at a common speed, ordered by their unstable area (thesis Fig. 3.7)
         std::map<double, std::vector<std::pair<std::size_t, std::string>>> byV;
         for (const auto& m : maps) {

@@ -167,7 +167,7 @@ const Schema& quickSchema() {
         s.integer("record_widths", "Record length in pulse widths").def(20.0).atLeast(2).atMost(1000);
         s.integer("samples_per_width", "Samples per pulse width").def(40.0).atLeast(8).atMost(100000);
         s.integer("n_speeds", "Flutter airspeeds").def(61.0).atLeast(2).atMost(100000);
-        s.text("map_grid", "Map grid").req();
+        s.text("map_grid", "Map grid (required when the study has maps)");
         return s;
     }();
     return s;
@@ -419,7 +419,9 @@ Study loadStudy(const std::string& path) {
         st.quick_record_widths = q.integer("record_widths");
         st.quick_samples_per_width = q.integer("samples_per_width");
         st.quick_n_speeds = q.integer("n_speeds");
-        st.quick_map_grid = q.text("map_grid");
+        if (q.has("map_grid")) st.quick_map_grid = q.text("map_grid");
+        else if (std::any_of(st.maps.begin(), st.maps.end(), [](const StudyMap& m) { return m.quick; }))
+            q.fail("map_grid", "required: the study has maps in its quick variant (maps.at[].quick)");
     }
     if (r.has("validate")) {
         const Record vr = r.object("validate");

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -359,7 +360,9 @@ TEST(Run, QuickStudyEndToEnd) {
     // cached: a second run reuses every TM point
     const Result b = runWhirl({"run", "--quick", "--out", out.string(), "--json", "--no-plots"}, tmp.path());
     ASSERT_EQ(b.code, 0) << b.err;
-    for (const auto& q : json::parse(b.out)["tm_quality"]) EXPECT_EQ(q["computed"].get<int>(), 0) << q;
+    const json bj = json::parse(b.out);  // (a range-for over json::parse(...)[key] would iterate a destroyed temporary)
+    ASSERT_FALSE(bj["tm_quality"].empty());
+    for (const auto& q : bj["tm_quality"]) EXPECT_EQ(q["computed"].get<int>(), 0) << q;
 }
 
 // Analyses that share a TM set (`tm:`), masks, and the per-mode table of the thesis' aircraft studies (Table 5.1
@@ -420,7 +423,7 @@ TEST(Run, SharedTmSetMasksAndPerModeTable) {
         }
     }
     const std::string report = readFile(out / "report.md");
-    EXPECT_NE(report.find("## Flutter speed per mode (thesis Table 5.1 form)"), std::string::npos);
+    EXPECT_NE(report.find("## Flutter speed per mode (thesis Tables 5.1 and 5.2 form)"), std::string::npos);
     EXPECT_NE(report.find("| HR (Houbolt-Reed) | 1 theta |"), std::string::npos) << report;
 
     // bad input: each names the file, the line and the key
@@ -446,6 +449,75 @@ TEST(Run, SharedTmSetMasksAndPerModeTable) {
         EXPECT_NE(e.err.find(f.string() + ":"), std::string::npos) << e.err;
         EXPECT_NE(e.err.find("'" + b.key + "'"), std::string::npos) << b.key << ": " << e.err;
     }
+}
+
+// The thesis' aircraft study "Tuned WF" (models/aircraft/study-tuned-wf.yaml), quick variant plus one analysis with
+// the slipstream factor: the airframe stick model is exported to its modal model with the doublet-lattice wing and
+// HTP inside the run. Checks: the generated HR model gives what `whirl flutter` gives on the exported model
+// directly (the generation changes nothing else); both whirl modes flutter in backward whirl by HR and by the rigid
+// TM, whose whirl modes are HR's at V_D (MACX); the slipstream factor w_kk > 1 on the wing behind the propellers
+// enters only the analysis that asks for it and moves the flutter speed by a little (w_kk = 1.056 on about a
+// third of the span).
+TEST(Run, TunedWfAircraftQuickStudy) {
+    TempDir tmp;
+    std::string study = readFile(kSource + "/models/aircraft/study-tuned-wf.yaml");
+    const std::string anchor = "  - {name: tm_rigid_m3,";
+    ASSERT_NE(study.find(anchor), std::string::npos);
+    study.insert(study.find(anchor), "  - {name: tm_rigid_ss, label: \"TM rigid, slipstream\", tm: tm_rigid, mask: mask1, slipstream: true, quick: true}\n");
+    for (const char* f : {"propeller_file: ../propeller.yaml", "structure_file: tuned-wf.yaml"}) {
+        const std::string key = std::string(f).substr(0, std::string(f).find(':'));
+        const std::string rel = std::string(f).substr(std::string(f).find(": ") + 2);
+        study.replace(study.find(f), std::string(f).size(), key + ": " + kSource + "/models/aircraft/" + rel);
+    }
+    writeFile(tmp.path() / "study.yaml", study);
+    const fs::path out = tmp.path() / "run";
+    const Result r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"},
+                              tmp.path());
+    ASSERT_EQ(r.code, 0) << r;
+    const json s = json::parse(r.out);
+    ASSERT_TRUE(fs::exists(out / "structure" / "modal-nastran.yaml"));
+    const std::string hr_model = readFile(out / "models" / "hr.yaml");
+    EXPECT_NE(hr_model.find("kind: dlm"), std::string::npos) << "the airframe aerodynamics reach the analyses";
+    EXPECT_EQ(hr_model.find("slipstreams"), std::string::npos);
+    EXPECT_NE(readFile(out / "models" / "tm_rigid_ss.yaml").find("slipstreams"), std::string::npos);
+    EXPECT_EQ(readFile(out / "models" / "tm_rigid.yaml").find("slipstreams"), std::string::npos);
+
+    // HR: the generated model = the exported model analysed directly, on the same speeds
+    const Result d = runWhirl({"flutter", (out / "structure" / "modal-nastran.yaml").string(), "--v-range", "28:198:86", "--out",
+                               (tmp.path() / "direct").string(), "--json"},
+                              tmp.path());
+    ASSERT_EQ(d.code, 0) << d;
+    std::map<int, double> direct;
+    const json dj = json::parse(d.out);
+    for (const auto& fp : dj["flutter_points"])
+        if (fp["onset"].get<bool>() && !direct.count(fp["mode"].get<int>())) direct[fp["mode"].get<int>()] = fp["v_m_s"].get<double>();
+    std::map<std::string, json> an;
+    for (const auto& a : s["analyses"]) an[a["analysis"].get<std::string>()] = a;
+    for (const char* k : {"hr", "tm_rigid", "tm_rigid_m2", "tm_rigid_ss"}) ASSERT_TRUE(an.count(k)) << k;
+    EXPECT_FALSE(an.count("tm_rigid_m3")) << "not part of --quick";
+    for (const auto& m : an["hr"]["modes"]) {
+        ASSERT_TRUE(m["v_f_m_s"].is_number()) << m;
+        ASSERT_TRUE(direct.count(m["mode"].get<int>())) << m << "\n" << dj["flutter_points"];
+        EXPECT_NEAR(m["v_f_m_s"].get<double>(), direct[m["mode"].get<int>()], 1e-9 * direct[m["mode"].get<int>()]) << m;
+    }
+    // both whirl modes: backward whirl on both propellers, inside the speed range, by HR and by the rigid TM
+    for (const char* k : {"hr", "tm_rigid"})
+        for (const auto& m : an[k]["modes"]) {
+            ASSERT_TRUE(m["v_f_m_s"].is_number()) << k << " " << m;
+            EXPECT_LT(m["v_f_m_s"].get<double>(), 198.0) << k << " " << m;
+            EXPECT_EQ(m["whirl"], "left: backward whirl; right: backward whirl") << k << " " << m;
+            if (std::string(k) != "hr") {
+                EXPECT_GT(m["macx_hr_at_v_d"].get<double>(), 0.9) << m;
+            }
+        }
+    // the slipstream factor changes the flutter speed of that analysis only, by less than w_kk - 1 ~ 6 %
+    const double v0 = an["tm_rigid"]["v_f_m_s"].get<double>(), vs = an["tm_rigid_ss"]["v_f_m_s"].get<double>();
+    EXPECT_GT(std::abs(vs / v0 - 1), 1e-6) << v0 << " " << vs;
+    EXPECT_LT(std::abs(vs / v0 - 1), 0.06) << v0 << " " << vs;
+    const std::string report = readFile(out / "report.md");
+    EXPECT_NE(report.find("* **Slipstream factor.** TM rigid, slipstream:"), std::string::npos) << report;
+    EXPECT_NE(report.find("| HR (Houbolt-Reed) | 1 mode7 |"), std::string::npos) << report;
+    EXPECT_NE(report.find("124.81"), std::string::npos) << "the thesis' Table 5.1 stands beside ours in the thesis' own study";
 }
 
 // Issue 6 (thesis Fig. 2.7, SPEC §8 rung 7): `whirl validate` on the default study, two speeds bracketing the
