@@ -147,9 +147,13 @@ TEST(AirframeCalculix, GenericAircraftFirst20ElasticModesAgreeWithin0p5Percent) 
 
 // The generic twin-turboprop of models/aircraft (read from its t-mm-s file): the first 20 elastic modes of
 // whirl's FE and of ccx agree within 0.5 % (issue 11 §1), with matching shapes (MAC of the node translations).
-TEST(AirframeCalculix, ModelsAircraftFirst20ElasticModesAgreeWithin0p5Percent) {
+// Every aircraft of models/aircraft/: the unmodified generic twin and the tuned configurations (softened mounts,
+// stiffened/softened wing with trailing-edge masses), each against CalculiX.
+class AircraftCalculix : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AircraftCalculix, First20ElasticModesAgreeWithin0p5Percent) {
     ASSERT_FALSE(wa::findCalculix().empty()) << "ccx not found: install calculix-ccx";
-    const wa::AirframeFile af = wa::loadAirframeFile(std::string(WHIRL_SOURCE_DIR) + "/models/aircraft/generic-twin.yaml");
+    const wa::AirframeFile af = wa::loadAirframeFile(std::string(WHIRL_SOURCE_DIR) + "/models/aircraft/" + GetParam());
     const wa::Model& m = af.model;
     wa::ModalOptions o;
     o.n_modes = 26;
@@ -181,3 +185,12 @@ TEST(AirframeCalculix, ModelsAircraftFirst20ElasticModesAgreeWithin0p5Percent) {
     }
     std::printf("worst deviation %.4f %%\n", 100 * worst);
 }
+
+INSTANTIATE_TEST_SUITE_P(ModelsAircraft, AircraftCalculix, ::testing::Values("generic-twin.yaml", "tuned-wf.yaml", "tuned-btf.yaml"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                             std::string n = i.param;
+                             n = n.substr(0, n.find('.'));
+                             for (char& c : n)
+                                 if (c == '-') c = '_';
+                             return n;
+                         });
