@@ -43,5 +43,6 @@ maps:
     - {case: tm_k2_m2, v: [142]}                         #   both scaled (k 2 / m 2)
     - {case: tm_k025, v: [71, 99.4, 142]}                # thesis Fig. 3.9: k 0.25 at 0.5, 0.7, 1.0 V_D
 validate: {speeds: [110, 120, 125, 130, 140], blades: rigid, t_end: 3.0}   # whirl validate (thesis Fig. 2.7)
-quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61,
+# quick: the full record (50 widths): at 0.2 V_D the elastic blade's least-damped mode decays at ~2.6 1/s
+quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 50, samples_per_width: 40, n_speeds: 61,
         map_grid: "omega_theta=40:100:5,omega_psi=40:100:5"}

@@ -16,6 +16,13 @@ inline const sim::PropellerDefinition& referencePropeller() {
     return p;
 }
 
+// The first design of the reference propeller (models/examples/propeller-v1.yaml): small windmilling loads and
+// no stall, the test article of the checks of the blade models against each other in their linear range.
+inline const sim::PropellerDefinition& firstDesignPropeller() {
+    static const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/examples/propeller-v1.yaml");
+    return p;
+}
+
 // Modal blades (3 modes) in vacuum at the nominal 40 deg pitch: the setting of the FE consistency checks.
 inline sim::SimSettings modalInVacuum() {
     sim::SimSettings set;

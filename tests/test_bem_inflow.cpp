@@ -258,7 +258,9 @@ TEST(BemInflow, FrozenInflowIsUsedInSimulate) {
 }
 
 TEST(BemInflow, ModalBladesSolveInflowAndEquilibriumTogether) {
-    const PropellerDefinition& p = reference();
+    // the first design of the blade (models/examples/propeller-v1.yaml): positive lift on every strip at this
+    // pitch, so the induced velocity lowers the thrust (the calibrated blade's outer strips carry negative lift)
+    const PropellerDefinition& p = whirl::test::firstDesignPropeller();
     const double V = p.operating.v_dive;
     SimSettings set;
     set.blades = BladeModel::Modal;

@@ -30,7 +30,11 @@ using namespace whirl;
 using namespace whirl::sim;
 
 namespace {
-const PropellerDefinition& reference() { return whirl::test::referencePropeller(); }
+// The chain and the modal blade are compared on the first design of the reference blade
+// (models/examples/propeller-v1.yaml), whose windmilling loads keep both in their linear range (tip flap ~2 mm
+// at V_D). The calibrated blade (models/propeller.yaml) deflects ~9 cm at the tip at V_D under its stalled
+// windmilling loads, where the linear modal blade and the chain differ (docs/calibration.md).
+const PropellerDefinition& reference() { return whirl::test::firstDesignPropeller(); }
 constexpr double kPitch = 40 * kDegToRad;  // nominal_pitch_075 of the reference propeller
 constexpr double kV = 142.0;               // V_D (SPEC §4)
 

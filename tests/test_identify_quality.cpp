@@ -82,7 +82,9 @@ TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
 // coupling under the steady load make the rest); the thesis' 3 modes lack the torsion mode (mode 4 of this
 // blade) and differ by ~3.6 % in the theta column, which is printed, not asserted.
 TEST(IdentifyQuality, ModalAndChainBladesGiveTheSameTm) {
-    const sim::PropellerDefinition& p = whirl::test::referencePropeller();
+    // the first design of the blade (models/examples/propeller-v1.yaml) at its windmilling pitch at V_D: small
+    // steady loads, both blade models in their linear range (the calibrated blade: docs/calibration.md)
+    const sim::PropellerDefinition& p = whirl::test::firstDesignPropeller();
     const double V = 142.0, pitch = 41 * kDegToRad;
     IdentifySettings chain;
     chain.sim.blades = sim::BladeModel::Chain;

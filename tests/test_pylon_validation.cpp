@@ -227,9 +227,9 @@ TEST(PylonValidation, VacuumTmSolutionIsTheGyroscopicEigenvalues) {
     }
 }
 
-// Issue 6 acceptance, one CI point: rigid blades, quasi-steady strips, windmilling trim at 125 m/s, just above
-// the rigid TM flutter speed (backward whirl onset ~124.7 m/s with this propeller; HR with the Theodorsen lag
-// gives ~134 m/s). Thesis Fig. 2.7 / SPEC §8 rung 7: the free pylon in the time domain and the identified TM
+// Issue 6 acceptance, one CI point: rigid blades, quasi-steady strips, windmilling trim at 148 m/s, just above
+// the rigid TM flutter speed (backward whirl onset ~146.8 m/s with the calibrated propeller, as the thesis'
+// 146.79 m/s, Table 3.4; HR with the Theodorsen lag gives ~138.4 m/s). Thesis Fig. 2.7 / SPEC §8 rung 7: the free pylon in the time domain and the identified TM
 // in the frequency domain must give the same whirl modes: damping ratio within 0.005 absolute, frequency
 // within 1 % (the issue's tolerances). For rigid quasi-steady blades the linearised hub loads depend on the
 // hub motion and its first two derivatives only (H = K + s D + s^2 M, time-invariant for N >= 3 blades), so the
@@ -239,7 +239,7 @@ TEST(PylonValidation, RigidBladesNearFlutterTimeDomainEqualsTm) {
     validate::PylonValidationSettings s;
     s.sim.blades = BladeModel::Rigid;
     const auto t0 = std::chrono::steady_clock::now();
-    const validate::PylonValidationResult r = validate::validatePylon(reference(), PylonDefinition{}, {125.0}, s);
+    const validate::PylonValidationResult r = validate::validatePylon(reference(), PylonDefinition{}, {148.0}, s);
     ASSERT_EQ(r.points.size(), 1u);
     const auto& p = r.points[0];
     ASSERT_EQ(p.modes.size(), 2u);
@@ -254,7 +254,7 @@ TEST(PylonValidation, RigidBladesNearFlutterTimeDomainEqualsTm) {
         std::printf("V %.1f m/s (pitch %.3f deg) %s: time domain %.5f Hz zeta %.6f | TM %.5f Hz zeta %.6f\n", p.v,
                     p.pitch_075 * kRadToDeg, name, m.f_td, m.zeta_td, m.f_fd, m.zeta_fd);
     }
-    // 125 m/s is past the onset: the backward whirl is (slightly) unstable, the forward whirl well damped
+    // 148 m/s is past the onset: the backward whirl is (slightly) unstable, the forward whirl well damped
     EXPECT_LT(p.modes[0].zeta_td, 0.0);
     EXPECT_GT(p.modes[0].zeta_td, -0.002);
     EXPECT_GT(p.modes[1].zeta_td, 0.05);
@@ -265,7 +265,7 @@ TEST(PylonValidation, RigidBladesNearFlutterTimeDomainEqualsTm) {
     // the rotation unchanged, in both halves (mirrored TM identification, gyroscopic sign, mirrored free run)
     PropellerDefinition mirrored = reference();
     mirrored.rotation = RotationSense::PlusX;
-    const validate::PylonValidationResult rm = validate::validatePylon(mirrored, PylonDefinition{}, {125.0}, s);
+    const validate::PylonValidationResult rm = validate::validatePylon(mirrored, PylonDefinition{}, {148.0}, s);
     ASSERT_EQ(rm.points.at(0).modes.size(), 2u);
     for (int k = 0; k < 2; ++k) {
         const auto &a = p.modes[k], &b = rm.points[0].modes[k];
@@ -286,7 +286,8 @@ TEST(PylonSim, HubLoadsBalanceThePylon) {
     s.pitch_075 = 37.375 * kDegToRad;
     s.accuracy = 1e-10;
     const PylonDefinition py;
-    const PylonSimulation sim(reference(), s, py);
+    // the first design of the blade (models/examples/propeller-v1.yaml), at its windmilling pitch at 125 m/s
+    const PylonSimulation sim(whirl::test::firstDesignPropeller(), s, py);
     const double dt = 1e-4, a = py.pivot_distance;
     const PylonHistory h = sim.simulate(PylonInitial{}, 0.2, dt, true);
     const PylonMassProperties& mp = sim.massProperties();

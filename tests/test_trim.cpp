@@ -102,7 +102,9 @@ TEST(ModalBladeInSimbody, FreeVibrationFrequencyEqualsFE) {
     // An axial hub pulse in vacuum (raised cosine of 20 ms: its spectrum has its first zero at 100 Hz, so
     // flap 2 at 110 Hz is barely excited) sets the first flap mode ringing; after the pulse the tip oscillates
     // freely at the rotating first flap frequency of the FE (analyseModes, Coriolis and damping included).
-    const PropellerDefinition& p = reference();
+    // The first design of the blade (models/examples/propeller-v1.yaml): the calibrated blade's flap 2 (90 Hz)
+    // lies inside the pulse's main lobe and would beat with flap 1 in the zero crossings.
+    const PropellerDefinition& p = whirl::test::firstDesignPropeller();  // pulse sized to its flap 2 at 110 Hz
     const SimSettings set = whirl::test::modalInVacuum();
     PropellerSimulation sim(p, set);
     const double Tp = 0.02;
@@ -153,9 +155,10 @@ TEST(BladeAlone, VacuumStateMatrixIsTheModalSystem) {
 // With torsion in the modal blade (6 modes: the first torsion at ~5P) the quarter-stiffness blade (k_scale
 // 0.25) flutters on its own at the windmilling trim in air (bending-torsion coupling of the third flap, ~106
 // Hz, and the first torsion, ~137 Hz), while the nominal blade (k_scale 1) is stable there; with the three
-// flap modes alone (no torsion) the soft blade is stable too.
+// flap modes alone (no torsion) the soft blade is stable too. A property of the first design of the blade
+// (models/examples/propeller-v1.yaml); the calibrated blade's soft cases are reported by `whirl trim`.
 TEST(BladeAlone, SoftBladeWithTorsionFluttersOnItsOwn) {
-    PropellerDefinition soft = reference();
+    PropellerDefinition soft = whirl::test::firstDesignPropeller();
     soft.blade.k_scale = 0.25;
     SimSettings set;
     set.blades = BladeModel::Modal;
@@ -168,7 +171,7 @@ TEST(BladeAlone, SoftBladeWithTorsionFluttersOnItsOwn) {
     EXPECT_GT(a.blade.freq_hz, 100.0);
     EXPECT_LT(a.blade.freq_hz, 140.0);
     EXPECT_LT(a.blade.damping_ratio, 0.0);
-    const TrimPoint b = trimPropeller(reference(), set, TrimLaw::Windmill, reference().operating, 80.0);
+    const TrimPoint b = trimPropeller(whirl::test::firstDesignPropeller(), set, TrimLaw::Windmill, soft.operating, 80.0);
     EXPECT_TRUE(b.blade.stable) << b.blade.kind << " " << b.blade.max_real_1_s;
     set.n_modes = 3;
     const TrimPoint c = trimPropeller(soft, set, TrimLaw::Windmill, soft.operating, 80.0);

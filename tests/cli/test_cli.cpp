@@ -255,10 +255,10 @@ TEST_F(BadInput, MissingRequiredMass) {
 }
 
 TEST_F(BadInput, MissingRequiredEIFlapInPropellerFlowStation) {
-    // The reference propeller, EI_flap removed from its 4th (flow-style, one-line) station.
+    // The reference propeller, EI_flap removed from its 3rd (flow-style, one-line) station.
     const std::string ref = readFile(kSource + "/models/propeller.yaml");
-    const std::string text = replaceOnce(ref, "EI_flap: 3074.5, ", "");
-    expectInputError(text, lineContaining(text, "{r: 0.375,"), "blade.stations[2].EI_flap", "required key is missing");
+    const std::string text = replaceOnce(ref, "EI_flap: 5296.8, ", "");
+    expectInputError(text, lineContaining(text, "{r: 0.395,"), "blade.stations[2].EI_flap", "required key is missing");
 }
 
 TEST_F(BadInput, MissingKind) {
@@ -550,9 +550,9 @@ TEST_F(Describe, JsonReferencePropeller) {
     ASSERT_TRUE(b.contains("stations") && b["stations"].is_array());
     ASSERT_EQ(b["stations"].size(), 12u);
     const std::string text = readFile(file);
-    EXPECT_DOUBLE_EQ(b["stations"][0]["r_m"].get<double>(), 0.25);
+    EXPECT_DOUBLE_EQ(b["stations"][0]["r_m"].get<double>(), 0.28);
     EXPECT_DOUBLE_EQ(b["stations"][11]["r_m"].get<double>(), 1.25);
-    EXPECT_EQ(b["stations"][0]["line"].get<int>(), lineContaining(text, "{r: 0.25,"));
+    EXPECT_EQ(b["stations"][0]["line"].get<int>(), lineContaining(text, "{r: 0.28,"));
     EXPECT_EQ(b["stations"][11]["line"].get<int>(), lineContaining(text, "{r: 1.25,"));
     for (std::size_t i = 1; i < b["stations"].size(); ++i)
         EXPECT_GT(b["stations"][i]["r_m"].get<double>(), b["stations"][i - 1]["r_m"].get<double>());
@@ -566,9 +566,9 @@ TEST_F(Describe, JsonReferencePropeller) {
     EXPECT_EQ(fe["nodes"].size(), static_cast<std::size_t>(ne + 1));
     EXPECT_EQ(fe["elements"].size(), static_cast<std::size_t>(ne));
     EXPECT_EQ(fe["n_nodes"].get<int>(), ne + 1);
-    EXPECT_NEAR(fe["nodes"].front()["r_m"].get<double>(), 0.25, 1e-12);
+    EXPECT_NEAR(fe["nodes"].front()["r_m"].get<double>(), 0.28, 1e-12);
     EXPECT_NEAR(fe["nodes"].back()["r_m"].get<double>(), 1.25, 1e-12);
-    EXPECT_NEAR(fe["elements"].front()["r1_m"].get<double>(), 0.25, 1e-12);
+    EXPECT_NEAR(fe["elements"].front()["r1_m"].get<double>(), 0.28, 1e-12);
     EXPECT_NEAR(fe["elements"].back()["r2_m"].get<double>(), 1.25, 1e-12);
     EXPECT_NEAR(fe["mass_kg"].get<double>(), b["mass_kg"].get<double>(), 0.01 * b["mass_kg"].get<double>());
     // aerodynamic strips: n_strips of them covering the blade
@@ -579,12 +579,12 @@ TEST_F(Describe, JsonReferencePropeller) {
     double width = 0;
     for (const auto& s : strips) {
         width += s["width_m"].get<double>();
-        EXPECT_GT(s["r_m"].get<double>(), 0.25);
+        EXPECT_GT(s["r_m"].get<double>(), 0.28);
         EXPECT_LT(s["r_m"].get<double>(), 1.25);
         EXPECT_GT(s["chord_m"].get<double>(), 0);
     }
     EXPECT_NEAR(width, b["length_m"].get<double>(), 1e-12);
-    EXPECT_NEAR(width, 1.0, 1e-12);
+    EXPECT_NEAR(width, b["stations"][11]["r_m"].get<double>() - b["stations"][0]["r_m"].get<double>(), 1e-12);
     // propeller: five blades of 1.542 kg, the hub massless (models/propeller.yaml)
     ASSERT_TRUE(j.contains("propeller"));
     ASSERT_TRUE(j["propeller"].contains("mass_kg"));
@@ -620,7 +620,8 @@ TEST_F(Describe, JsonFollowsElementAndStripCounts) {
     ASSERT_EQ(j["aero"]["strips"].size(), 5u);
     double width = 0;
     for (const auto& s : j["aero"]["strips"]) width += s["width_m"].get<double>();
-    EXPECT_NEAR(width, 1.0, 1e-12);
+    EXPECT_NEAR(width, j["blade"]["length_m"].get<double>(), 1e-12);
+    EXPECT_NEAR(width, 1.25 - 0.28, 1e-12);  // tip and root radius of models/propeller.yaml
 }
 
 // ==== whirl schema --markdown ===================================================================

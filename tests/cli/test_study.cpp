@@ -362,15 +362,15 @@ TEST(Run, QuickStudyEndToEnd) {
 TEST(Validate, RigidBladesTimeDomainAgreesWithTm) {
     TempDir tmp;
     const fs::path out = tmp.path() / "val";
-    const Result r = runWhirl({"validate", "--v", "120,130", "--out", out.string(), "--json"}, tmp.path());
+    const Result r = runWhirl({"validate", "--v", "140,150", "--out", out.string(), "--json"}, tmp.path());
     ASSERT_EQ(r.code, 0) << r.err;
     const json j = json::parse(r.out);
     EXPECT_TRUE(j["acceptance"]["passed"].get<bool>());
     EXPECT_LT(j["acceptance"]["max_abs_d_zeta"].get<double>(), 0.005);
     EXPECT_LT(j["acceptance"]["max_rel_d_f"].get<double>(), 0.01);
     const double vt = j["flutter_speed_time_domain_m_s"].get<double>(), vf = j["flutter_speed_tm_m_s"].get<double>();
-    EXPECT_GT(vt, 120.0);
-    EXPECT_LT(vt, 130.0);
+    EXPECT_GT(vt, 140.0);
+    EXPECT_LT(vt, 150.0);
     EXPECT_NEAR(vt, vf, 0.02 * vf);
     EXPECT_TRUE(fs::exists(out / "validate.csv"));
     EXPECT_TRUE(fs::exists(out / "validate.json"));
