@@ -3,7 +3,10 @@
 
     /usr/bin/python3 scripts/calibrate_reference_blade.py eval  R_ROOT ROOT_CHORD ROOT_TWIST [J_TWIST [TIP_CHORD]]
     /usr/bin/python3 scripts/calibrate_reference_blade.py solve KEY1,KEY2 R_ROOT ROOT_CHORD ROOT_TWIST J_TWIST [TIP_CHORD]
-    /usr/bin/python3 scripts/calibrate_reference_blade.py write R_ROOT ROOT_CHORD ROOT_TWIST J_TWIST > stations.txt
+    /usr/bin/python3 scripts/calibrate_reference_blade.py write R_ROOT ROOT_CHORD ROOT_TWIST J_TWIST [TIP_CHORD] > propeller.yaml
+
+(J_TWIST 0: linear twist. The reference blade: write 0.28 2.0 56 0; `write` prints models/propeller.yaml with
+the candidate's stations.) WHIRL (environment) names the whirl program, default build/app/whirl.
 
 Targets (thesis Table 3.4, 2-DOF pylon, windmilling, backward whirl): the Houbolt-Reed flutter speed
 138.22 m/s (models/2dof.yaml, its lift lag) and the rigid-blade TM flutter speed 146.79 m/s (quasi-steady
@@ -11,19 +14,19 @@ strips, the study's settings), each within 2 %.
 
 A candidate planform (scripts/design_reference_blade.py: root radius, root-chord factor, root twist with
 zero twist at 0.75 R, J of the ideal-twist shape, tip-chord factor) gets its section data from that
-script: rho_eff and the density slope rho_slope for blade mass 1.542 kg and all-blade polar inertia 3.597 kg m^2 (thesis Table 3.2), then the
-modulus E for the first flap mode at FLAP_HZ at Omega (secant on omega^2(E) with `whirl modes`). The candidate's propeller file (models/propeller.yaml with the new stations) goes into a
-fresh folder under /tmp/calib (--tmp) with a copy of models/2dof.yaml and a one-case study (rigid blades,
+script: rho_eff and the density slope rho_slope for blade mass 1.542 kg and all-blade polar inertia
+3.597 kg m^2 (thesis Table 3.2), then the modulus E for the first bending mode at FLAP_HZ at Omega (secant on
+omega^2(E) with `whirl modes`). The candidate's propeller file (models/propeller.yaml with the new stations)
+goes into a fresh folder under /tmp/calib (environment CALIB_TMP) with a copy of models/2dof.yaml and a one-case study (rigid blades,
 windmilling, the speeds 0.7 ... 1.3 V_D of models/study-2dof.yaml, its pulse and simulation settings), run
 by `whirl run --no-plots --json`: that gives the HR and the rigid-TM flutter speed in one go (~15 s).
-Every evaluation is appended as one JSON line to --log (default /tmp/calib/log.jsonl). models/ is only
+Every evaluation is appended as one JSON line to /tmp/calib/log.jsonl. models/ is only
 read. `solve` starts from the given planform and finds the two named keys (e.g. r_root,root_twist) by
 Newton steps on the two targets with a finite-difference Jacobian. Exit codes: 0 ok, 2 bad input, 1 other errors.
 """
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys

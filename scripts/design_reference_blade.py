@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How the reference blade of models/propeller.yaml is made (a record of the design, not a build step).
 
-Planform (a plausible turboprop blade, D = 2.5 m), given by four numbers (PLANFORM below):
+Planform (a turboprop-like blade, D = 2.5 m), given by five numbers (PLANFORM below):
   * root (spinner) radius r_root; the stations keep their radii from 0.5 R outboard and are remapped
     linearly between r_root and 0.5 R inboard;
   * root-chord factor: the shank chord 0.12 m times this factor, blended linearly into the unchanged
@@ -10,14 +10,14 @@ Planform (a plausible turboprop blade, D = 2.5 m), given by four numbers (PLANFO
     (the shape of the ideal twist for the advance ratio J, zero at 0.75 R, the blade angle's reference);
   * J of that twist shape (0: linear twist, the limit of a large J);
   * tip-chord factor: the tip chord 0.095 m times this factor, blended linearly into the chord at 0.5 R.
-Section model: solid composite airfoil section, area A = kA c t, flatwise area moment I_f = kf c t^3,
+Section model: foam-cored composite airfoil section, area A = kA c t, flatwise area moment I_f = kf c t^3,
 edgewise I_e = ke t c^3, St-Venant torsion J = kJ c t^3 (NACA-4-digit-like shape factors). The thickness
 ratio is t/c = TC_SHAPE (0.28 at the root to 0.065 at the tip). The effective density is rho_eff (1 +
 rho_slope s), s = 0 at the root and 1 at the tip (a foam-cored composite blade whose inboard sections hold
 more foam), and the modulus scales alike, E (1 + rho_slope s) (uniform specific stiffness); rho_eff and
 rho_slope are solved so that blade mass 1.542 kg and all-blade polar inertia 3.597 kg m^2 (thesis Table 3.2) hold; the
-modulus E sets the first (flap) frequency 1.5P at Omega at the nominal pitch (thesis §2.3.3; found with
-`whirl modes`: omega^2 = a E + b, see scripts/calibrate_reference_blade.py).
+modulus E sets the first bending frequency 1.5P at Omega at the nominal pitch (thesis §2.3.3; found with
+`whirl modes` by scripts/calibrate_reference_blade.py).
 
 Usage: design_reference_blade.py [E_GPa [RHO RHO_SLOPE]] -> prints the station lines of the YAML
 (without RHO and RHO_SLOPE they are solved for the thesis' mass and polar inertia). Import: stations(...).

@@ -183,7 +183,9 @@ TEST(BemInflow, NoneIsTheThesisStripModel) {
 }
 
 TEST(BemInflow, InducedVelocityReducesPropulsiveThrust) {
-    const PropellerDefinition& p = reference();
+    // the first design of the blade (models/examples/propeller-v1.yaml): unstalled at these pitches (the
+    // calibrated blade's +56 deg root twist stalls its inner strips there)
+    const PropellerDefinition& p = whirl::test::firstDesignPropeller();
     const OperatingDefinition& op = p.operating;
     // unstalled propulsive points (with C_L clipped at C_L,max the induced velocity can raise the thrust, as
     // it raises the strips' dynamic pressure)
@@ -221,7 +223,8 @@ TEST(BemInflow, InducedVelocityReducesPropulsiveThrust) {
 }
 
 TEST(BemInflow, FrozenInflowIsUsedInSimulate) {
-    const PropellerDefinition& p = reference();
+    // the first design of the blade (models/examples/propeller-v1.yaml): an unstalled propulsive point
+    const PropellerDefinition& p = whirl::test::firstDesignPropeller();
     const double V = 0.3 * p.operating.v_dive;  // a propulsive point with a ~ 0.3
     PropellerSimulation a(p, rigid(V, 30.0, Inflow::None)), b(p, rigid(V, 30.0, Inflow::Momentum));
     const SteadyState sa = a.solveSteady(), sb = b.solveSteady();
