@@ -262,6 +262,7 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
             if (opposite) a["mirror"] = true;
             a["tm_low_speed"] = "quadratic";  // thesis §3.1.3: below the first TM speed, its TM scaled by (V / V_min)^2
             if (st.steady_loads != "none") a["steady_loads"] = st.steady_loads;  // docs/steady-loads.md
+            if (st.frequency_extrapolation) a["frequency_extrapolation"] = true;
             with_tm.push_back(name + (opposite ? " (mirrored)" : ""));
         } else {
             for (const char* k : {"propeller_file", "tm_file"})

@@ -100,6 +100,11 @@ const Schema& flutterSchema() {
                  "docs/steady-loads.md): none = the thesis' method (hub-fixed loads only); gimbal_pitch_yaw = the 2-DOF "
                  "pylon as Whirl's time-domain pylon simulates it (whirl validate uses the same term)")
             .def("none");
+        s.boolean("frequency_extrapolation",
+                  "TM analyses: hold the TM's end values outside its frequency band (the attachment key "
+                  "`frequency_extrapolation` of the generated models), so that a root far above the band (e.g. of a very "
+                  "soft blade) does not stop the analysis; roots there are not resolved by the TM")
+            .def(false);
         return s;
     }();
     return s;
@@ -282,6 +287,7 @@ Study loadStudy(const std::string& path) {
     const Record fr = r.object("flutter");
     st.method = fr.text("method");
     st.steady_loads = fr.text("steady_loads");
+    st.frequency_extrapolation = fr.boolean("frequency_extrapolation");
     st.hr = fr.boolean("hr");
     if (fr.has("thesis_hr")) st.thesis_hr = fr.real("thesis_hr");
     st.v_min = fr.has("v_min") ? fr.real("v_min") : 0.0;

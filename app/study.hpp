@@ -38,6 +38,7 @@ struct Study {
     // flutter
     std::string method = "g";
     std::string steady_loads = "none"; // steady-load term of the TM analyses (attachment key steady_loads)
+    bool frequency_extrapolation = false; // TM analyses hold the end values outside the band (attachment key)
     bool hr = true;                   // HR reference (the structure file's own propeller attachment)
     std::optional<double> thesis_hr;  // thesis HR flutter speed
     double v_min = 0, v_max = 0;      // flutter speeds (m/s)

@@ -31,7 +31,10 @@ cases:
   - {name: tm_rigid_wagner, label: "TM rigid, Wagner lift lag", blades: rigid, unsteady_lift: true}
 # steady_loads: the generalised force of the trim's steady shaft torque on the pylon's gimbal axes, which
 # the hub-fixed TM loads leave out (docs/steady-loads.md; zero at windmilling); none = the thesis' method
-flutter: {method: g, hr: true, thesis_hr: 138.22, v_min: 28.4, v_max: 198.8, n_speeds: 121, steady_loads: gimbal_pitch_yaw}
+# frequency_extrapolation: the k 0.25 blade's TM gives the g-method a root near 500 Hz, far above the TMs' 30 Hz
+# band; holding the end values there lets the analysis go on (the whirl modes, 7-9 Hz, lie inside the band)
+flutter: {method: g, hr: true, thesis_hr: 138.22, v_min: 28.4, v_max: 198.8, n_speeds: 121, steady_loads: gimbal_pitch_yaw,
+          frequency_extrapolation: true}
 maps:
   grid: "omega_theta=40:100:13,omega_psi=40:100:13"   # rad/s; the pylon: 62.73, 69.05
   at:

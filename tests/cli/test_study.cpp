@@ -317,6 +317,9 @@ TEST(Run, QuickStudyEndToEnd) {
         EXPECT_NEAR(onsets[0], onsets[1], 1e-4 * onsets[0]) << "the mirrored half flutters at the same speed";
     }
 
+    // the study's flutter.frequency_extrapolation reaches the generated TM analyses (and not the HR one)
+    EXPECT_NE(readFile(out / "models" / "tm_k1.yaml").find("frequency_extrapolation: true"), std::string::npos);
+    EXPECT_EQ(readFile(out / "models" / "hr.yaml").find("frequency_extrapolation"), std::string::npos);
     // mass removal: H - H_nomass = diag(m, m, m, Ip, It, It) omega^2 with the propeller's own mass properties
     const Result d = runWhirl({"describe", (kSource + "/models/propeller.yaml").c_str(), "--json"}, tmp.path());
     ASSERT_EQ(d.code, 0) << d.err;
