@@ -232,8 +232,10 @@ std::string copyInput(const std::string& file, const std::string& dir) {
 // its own hub_modes / node_axes, so the TM is turned onto its own axes, and its own rotation: one turning
 // against the study's propeller takes the mirrored TM, mirror: true). Attachments of other propellers keep
 // their own model; the generated file's header says which.
+// mask: the TM attachments' mask (thesis §4.1.4); slipstream false: the airframe aerodynamics' slipstream factors
+// (aero.slipstreams) are removed from this analysis.
 void writeModel(const Study& st, const std::string& path, const std::string& tm_file, double rho, const std::vector<double>& speeds,
-                const std::string& dir) {
+                const std::string& dir, const std::string& mask = "none", bool slipstream = false) {
     YAML::Node n = schema::loadYamlFile(st.structure_file);
     YAML::Node props = n["propellers"];
     if (!props || !props.IsSequence() || props.size() < 1)
@@ -263,7 +265,8 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
             a["tm_low_speed"] = "quadratic";  // thesis §3.1.3: below the first TM speed, its TM scaled by (V / V_min)^2
             if (st.steady_loads != "none") a["steady_loads"] = st.steady_loads;  // docs/steady-loads.md
             if (st.frequency_extrapolation) a["frequency_extrapolation"] = true;
-            with_tm.push_back(name + (opposite ? " (mirrored)" : ""));
+            if (mask != "none") a["mask"] = mask;
+            with_tm.push_back(name + (opposite ? " (mirrored)" : "") + (mask != "none" ? ", " + mask : ""));
         } else {
             for (const char* k : {"propeller_file", "tm_file"})
                 if (a[k]) input(k);
@@ -276,6 +279,42 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
         throw InputError(st.structure_file, 0, "propellers",
                          fmt::format("no attachment names the study's propeller file {} (propeller_file): the TM sets would attach nowhere",
                                      st.propeller_file));
+    // the structure's own files (CSV/HDF5 matrices, NASTRAN op4/punch/bdf): referred to where they are (an exported
+    // airframe's are inside the run folder)
+    if (YAML::Node sn = n["structure"]; sn && sn.IsMap())
+        for (const char* k : {"mass_file", "stiffness_file", "damping_file", "op4", "punch", "bdf"})
+            if (sn[k]) {
+                std::string v = sn[k].as<std::string>(), dataset;
+                if (const auto h = v.find(".h5:"); h != std::string::npos) {
+                    dataset = v.substr(h + 3);
+                    v = v.substr(0, h + 3);
+                }
+                sn[k] = relativeTo(resolved(YAML::Node(v)), path) + dataset;
+            }
+    std::string aero_note;
+    YAML::Node aero = n["aero"];
+    if (slipstream && !(aero && aero.IsMap()))
+        throw InputError(st.file, st.slipstreams_line, "slipstream",
+                         fmt::format("needs airframe aerodynamics (the key aero of the structure {})", st.structure_file));
+    if (aero && aero.IsMap()) {
+        for (const char* k : {"grids_file", "grid_modes_file"})
+            if (aero[k]) aero[k] = relativeTo(copyInput(resolved(aero[k]), dir), path);
+        if (slipstream) {
+            if (!st.slipstreams_yaml.empty()) aero["slipstreams"] = YAML::Load(st.slipstreams_yaml);
+            if (!aero["slipstreams"])
+                throw InputError(st.file, 0, "flutter.slipstreams",
+                                 fmt::format("an analysis has slipstream: true, but neither the study nor the structure {} "
+                                             "(aero.slipstreams) gives the slipstreams",
+                                             st.structure_file));
+            aero_note = "; airframe slipstream factors w_kk on";
+        } else if (aero["slipstreams"]) {
+            aero.remove("slipstreams");
+            aero_note = "; the structure file's airframe slipstream factors removed";
+        }
+        // one Q(k) cache per slipstream state, shared by the analyses (the DLM's default is one per model file)
+        if (aero["kind"] && aero["kind"].as<std::string>() == "dlm" && !(aero["cache"] && aero["cache"].as<std::string>() == "none"))
+            aero["cache"] = slipstream && aero["slipstreams"] ? "airframe-slipstream.dlm-cache.h5" : "airframe.dlm-cache.h5";
+    }
     YAML::Node f = n["flutter"] ? n["flutter"] : YAML::Node(YAML::NodeType::Map);
     f["rho"] = rho;
     f["v_min"] = speeds.front();
@@ -288,13 +327,17 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
     const std::string what = tm_file.empty() ? std::string("the structure file's own")
                                              : fmt::format("{} on {}{}", relativeTo(tm_file, path), fmt::join(with_tm, ", "),
                                                            own.empty() ? "" : fmt::format("; own models: {}", fmt::join(own, ", ")));
-    writeFileAtomic(path, fmt::format("# generated by whirl run from {} (study {}); propeller models: {}; paths relative to this "
-                                      "file\n{}\n",
-                                      st.structure_file, st.file, what, e.c_str()));
+    writeFileAtomic(path, fmt::format("# generated by whirl run from {} (study {}); propeller models: {}{}; paths relative to "
+                                      "this file\n{}\n",
+                                      st.structure_file, st.file, what, aero_note, e.c_str()));
 }
 
 struct Analysis {
     std::string name, label, model;
+    std::string mask = "none";
+    bool slipstream = false;
+    std::vector<ThesisMode> thesis_modes;
+    std::vector<double> macx_hr;   // MACX against the HR analysis at V_D per flutter.modes entry (empty: not computed)
     double v_f = NAN, f_f = NAN;   // first onset (lowest speed)
     std::string mode;
     std::optional<double> thesis;
@@ -320,6 +363,29 @@ void firstOnset(Analysis& a) {
     a.converged = a.json["converged"].get<bool>();
 }
 
+// The lowest onset of one structural mode (1-based) of an analysis
+struct ModeOnset {
+    double v_f = NAN, f_f = NAN;
+    bool below = false;
+    std::string name, whirl;
+};
+
+ModeOnset modeOnset(const Analysis& a, int mode) {
+    ModeOnset o;
+    for (const auto& m : a.json["modes"])
+        if (m["mode"].get<int>() == mode) o.name = m["name"].get<std::string>();
+    for (const auto& fp : a.json["flutter_points"]) {
+        if (!fp["onset"].get<bool>() || fp["mode"].get<int>() != mode) continue;
+        const double v = fp["v_m_s"].get<double>();
+        if (std::isfinite(o.v_f) && v >= o.v_f) continue;
+        o.v_f = v;
+        o.f_f = fp["f_hz"].get<double>();
+        o.below = fp["below_range"].get<bool>();
+        o.whirl = fp.contains("whirl") ? fp["whirl"].get<std::string>() : "";
+    }
+    return o;
+}
+
 // V_F as the report shows it: "<= V" when unstable from the first speed, marked when not converged
 std::string vfText(const Analysis& a) {
     if (!std::isfinite(a.v_f)) return a.converged ? "stable" : "stable (NOT CONVERGED)";
@@ -338,13 +404,17 @@ struct RunOptions {
 
 void runStudy(const RunOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Study st = loadStudy(o.file);
+    Study st = loadStudy(o.file);
     if (st.structure_file.empty()) throw InputError(o.file, 0, "structure_file", "whirl run needs a structure file");
     const std::string dir = o.out.empty() ? "run-" + st.name + (o.quick ? "-quick" : "") : o.out;
     const std::string log = dir + "/plots/plot.log";
+    const std::string structure_source = st.structure_file;
     if (mpi::rank() == 0) {
         fs::create_directories(dir + "/plots");
         std::ofstream(log, std::ios::trunc).close();
+        // an airframe stick model: its modal model (the file the analyses are generated from) first
+        const std::string modal = exportAirframeStructure(st.structure_file, dir + "/structure");
+        if (!modal.empty()) st.structure_file = modal;
     }
     spdlog::info("whirl run {} -> {}{}", o.file, dir, o.quick ? " (quick)" : "");
 
@@ -375,16 +445,38 @@ void runStudy(const RunOptions& o) {
         for (int i = 0; i < ns; ++i) speeds.push_back(a + (b - a) * i / (ns - 1));
     }
     std::vector<Analysis> an;
-    if (st.hr) an.push_back({"hr", "HR (Houbolt-Reed, Theodorsen lag)", "", NAN, NAN, "", st.thesis_hr, {}});
-    for (const auto& r : sweep)
-        for (const auto& c : st.cases)
-            if (c.name == r.name) an.push_back({c.name, c.label, dir + "/tm/" + r.name + "_nomass.h5", NAN, NAN, "", c.thesis_v, {}});
+    if (st.hr) {
+        Analysis a;
+        a.name = "hr";
+        a.label = "HR (Houbolt-Reed)";
+        a.thesis = st.thesis_hr;
+        a.thesis_modes = st.thesis_hr_modes;
+        a.slipstream = st.hr_slipstream;
+        an.push_back(a);
+    }
+    for (const auto& c : st.cases) {
+        const bool swept_here = std::any_of(sweep.begin(), sweep.end(), [&](const auto& r) { return r.name == c.tmName(); });
+        if (!swept_here) continue;  // not part of --quick
+        Analysis a;
+        a.name = c.name;
+        a.label = c.label;
+        a.model = dir + "/tm/" + c.tmName() + "_nomass.h5";
+        a.thesis = c.thesis_v;
+        a.thesis_modes = c.thesis_modes;
+        a.mask = c.mask;
+        a.slipstream = c.slipstream;
+        an.push_back(a);
+    }
+    const Analysis* hr_an = nullptr;
     for (auto& a : an) {
         const std::string d = dir + "/flutter/" + a.name;
         fs::create_directories(dir + "/models");
         const std::string tmf = a.model;
         a.model = dir + "/models/" + a.name + ".yaml";
-        writeModel(st, a.model, tmf, rho, speeds, dir);
+        writeModel(st, a.model, tmf, rho, speeds, dir, a.mask, a.slipstream);
+        if (a.name == "hr") hr_an = &a;
+        else if (hr_an && !st.modes.empty())  // the thesis' MACX of each tabulated mode against HR at V_D (Table 5.1)
+            a.macx_hr = macxOfModes(hr_an->model, a.model, prop.operating.v_dive, st.method, st.modes);
         a.json = analyseFlutter(a.model, st.method, {}, d);
         firstOnset(a);
         spdlog::info("flutter {}: V_F = {}{}", a.name, vfText(a), std::isfinite(a.v_f) ? fmt::format(" m/s, {:.3f} Hz ({})", a.f_f, a.mode) : "");
@@ -445,6 +537,22 @@ void runStudy(const RunOptions& o) {
                         {"warnings", a.json["warnings"]},
                         {"thesis_v_f_m_s", a.thesis ? numOrNull(*a.thesis) : ordered_json(nullptr)},
                         {"dir", dir + "/flutter/" + a.name}});
+        if (!a.mask.empty() && a.name != "hr") rows.back()["mask"] = a.mask;
+        rows.back()["slipstream"] = a.slipstream;
+        if (!st.modes.empty()) {
+            ordered_json mj = ordered_json::array();
+            for (std::size_t k = 0; k < st.modes.size(); ++k) {
+                const ModeOnset mo = modeOnset(a, st.modes[k]);
+                ordered_json t = nullptr;
+                for (const auto& x : a.thesis_modes)
+                    if (x.mode == st.modes[k]) t = std::isfinite(x.v) ? ordered_json(x.v) : ordered_json("stable");
+                mj.push_back({{"mode", st.modes[k]}, {"name", mo.name}, {"v_f_m_s", numOrNull(mo.v_f)}, {"f_f_hz", numOrNull(mo.f_f)},
+                              {"below_range", mo.below}, {"whirl", mo.whirl},
+                              {"macx_hr_at_v_d", k < a.macx_hr.size() ? ordered_json(a.macx_hr[k]) : ordered_json(nullptr)},
+                              {"thesis_v_f_m_s", t}});
+            }
+            rows.back()["modes"] = mj;
+        }
     }
     writeFileAtomic(dir + "/flutter_speeds.csv", csv);
     ordered_json quality = ordered_json::array();
@@ -496,14 +604,19 @@ void runStudy(const RunOptions& o) {
     r << fmt::format("Study `{}` (hash {}), propeller `{}`, structure `{}`, Whirl {}. Trim {}; {} TM speeds per case; flutter by "
                      "the {} over {} speeds {:.1f}..{:.1f} m/s, rho {:g} kg/m^3. All numbers below are generated from the "
                      "outputs in this folder ({:.0f} s).\n\n",
-                     st.file, st.hash, st.propeller_file, st.structure_file, whirl::version(), configs.front().trim,
+                     st.file, st.hash, st.propeller_file,
+                     structure_source == st.structure_file ? structure_source
+                                                           : fmt::format("{}` (modal model exported to `{}", structure_source, st.structure_file),
+                     whirl::version(), configs.front().trim,
                      configs.front().v.size(), st.method == "g" ? "g-method" : "p-k method", speeds.size(), speeds.front(),
                      speeds.back(), rho, elapsed);
     if (o.quick)
         r << "**Quick variant: coarse TM speed and flutter grids, to check a set-up only. These numbers are not for use; run "
              "without --quick for results.**\n\n";
     if (!st.description.empty()) r << st.description << "\n\n";
-    r << "## Flutter speeds (thesis Table 3.4 form)\n\n";
+    const bool thesis_study = st.thesis_hr || !st.thesis_hr_modes.empty() ||
+                              std::any_of(an.begin(), an.end(), [](const Analysis& a) { return a.thesis || !a.thesis_modes.empty(); });
+    r << (thesis_study ? "## Flutter speeds (thesis Table 3.4 form)\n\n" : "## Flutter speeds\n\n");
     r << "| analysis | V_F (m/s) | V_F / V_D | f_F (Hz) | mode | thesis V_F (m/s) | ours / thesis |\n|---|---|---|---|---|---|---|\n";
     const double vd = prop.operating.v_dive;
     for (const auto& a : an) {
@@ -521,6 +634,29 @@ void runStudy(const RunOptions& o) {
                      "lies at or below it). Tables: `flutter_speeds.csv`, `summary.json`; V-g-f per analysis in "
                      "`flutter/<analysis>/`.\n\n",
                      speeds.back());
+    if (!st.modes.empty()) {
+        r << "## Flutter speed per mode" << (thesis_study ? " (thesis Table 5.1 form)" : "") << "\n\n"
+          << "| analysis | mode | V_F (m/s) | f_F (Hz) | whirl | MACX vs HR at V_D | thesis V_F (m/s) | ours / thesis |\n"
+             "|---|---|---|---|---|---|---|---|\n";
+        for (const auto& a : an)
+            for (std::size_t k = 0; k < st.modes.size(); ++k) {
+                const ModeOnset mo = modeOnset(a, st.modes[k]);
+                std::string th = "-", ratio = "-";
+                for (const auto& t : a.thesis_modes)
+                    if (t.mode == st.modes[k]) {
+                        th = std::isfinite(t.v) ? fmt::format("{:.2f}", t.v) : "stable";
+                        if (std::isfinite(t.v) && std::isfinite(mo.v_f)) ratio = fmt::format("{:.3f}", mo.v_f / t.v);
+                        else if (!std::isfinite(t.v) && !std::isfinite(mo.v_f)) ratio = "both stable";
+                    }
+                r << fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} |\n", a.label, st.modes[k], mo.name,
+                                 std::isfinite(mo.v_f) ? fmt::format("{}{:.2f}", mo.below ? "<= " : "", mo.v_f) : "stable",
+                                 std::isfinite(mo.f_f) ? fmt::format("{:.3f}", mo.f_f) : "-", mo.whirl.empty() ? "-" : mo.whirl,
+                                 k < a.macx_hr.size() ? fmt::format("{:.4f}", a.macx_hr[k]) : "-", th, ratio);
+            }
+        r << fmt::format("\nV_F of a mode: its lowest onset of flutter; MACX (Vacher et al. 2010) of the mode's eigenvector "
+                         "against the HR analysis' at V_D = {:.1f} m/s (1: the same shape).\n\n",
+                         prop.operating.v_dive);
+    }
     {
         std::string conv;
         for (const auto& a : an) {
@@ -546,13 +682,16 @@ void runStudy(const RunOptions& o) {
     const Analysis* rig = find("tm_rigid");
     if (hr && rig) {
         if (std::isfinite(hr->v_f) && std::isfinite(rig->v_f))
-            r << fmt::format("* **TM rigid vs HR.** The rigid-blade TM gives {:.2f} m/s, {:+.1f} % against HR (thesis: TM rigid "
-                             "146.79 vs HR 138.22, +6.2 %). The TM linearises the strip loads about the trimmed operating point "
+            r << fmt::format("* **TM rigid vs HR.** The rigid-blade TM gives {:.2f} m/s, {:+.1f} % against HR{}. The TM linearises the strip loads about the trimmed operating point "
                              "including drag and steady lift, and uses quasi-steady strips (no lift deficiency) unless "
                              "unsteady lift is switched on; HR uses Theodorsen's lift deficiency at the blades' 1/rev reduced "
                              "frequency (the structure file's `lift_lag`, README \"Houbolt-Reed\") and omits the steady loading by construction (thesis Eq. 2.16-2.19), so the two differ by "
                              "physics, not error.\n",
-                             rig->v_f, 100 * (rig->v_f / hr->v_f - 1));
+                             rig->v_f, 100 * (rig->v_f / hr->v_f - 1),
+                             hr->thesis && rig->thesis && std::isfinite(*hr->thesis) && std::isfinite(*rig->thesis)
+                                 ? fmt::format(" (thesis: TM rigid {:.2f} vs HR {:.2f}, {:+.1f} %)", *rig->thesis, *hr->thesis,
+                                               100 * (*rig->thesis / *hr->thesis - 1))
+                                 : std::string());
         else
             r << fmt::format("* **TM rigid vs HR.** HR: {}, TM rigid: {}.\n", fmtVU(hr->v_f), fmtVU(rig->v_f));
     }
@@ -570,7 +709,12 @@ void runStudy(const RunOptions& o) {
         r << "* **Blade elasticity (k_scale, m_scale 1).** ";
         for (std::size_t i = 0; i < trend.size(); ++i)
             r << fmt::format("{}k = {:g}: {}", i ? "; " : "", trend[i].first, fmtVU(trend[i].second->v_f));
-        r << ". Thesis: k 10: 167.66, k 2 and 1: stable to 1.4 V_D, k 0.5: 192.71, k 0.25: 70.88 m/s. ";
+        std::string th;
+        for (auto& t : trend)
+            if (t.second->thesis)
+                th += fmt::format("{}k {:g}: {}", th.empty() ? "" : ", ", t.first,
+                                  std::isfinite(*t.second->thesis) ? fmt::format("{:.2f}", *t.second->thesis) : "stable");
+        r << (th.empty() ? std::string(". ") : ". Thesis: " + th + " m/s. ");
         if (rig && std::isfinite(rig->v_f)) {
             int above = 0, n = 0;
             for (auto& t : trend)
@@ -579,7 +723,8 @@ void runStudy(const RunOptions& o) {
                     above += !std::isfinite(t.second->v_f) || t.second->v_f > rig->v_f;
                 }
             if (n) r << fmt::format("Of the {} cases with k >= 1, {} flutter above the rigid-blade TM (or not at all): blade elasticity "
-                                    "{} as in the thesis. ", n, above, above == n ? "is stabilising" : "is not uniformly stabilising");
+                                    "{}{}. ", n, above, above == n ? "is stabilising" : "is not uniformly stabilising",
+                                    thesis_study ? (above == n ? ", as in the thesis" : ", unlike the thesis") : "");
         }
         r << "\n";
     }
@@ -589,7 +734,7 @@ void runStudy(const RunOptions& o) {
             return it == km.end() ? nullptr : it->second;
         };
         const Analysis *k2m1 = at(2, 1), *k2m2 = at(2, 2), *k1m1 = at(1, 1), *k1m05 = at(1, 0.5);
-        if (k2m1 && k2m2 && k1m1 && k1m05)
+        if (thesis_study && k2m1 && k2m2 && k1m1 && k1m05)
             r << fmt::format("* **Mass vs stiffness (thesis §3.3.2).** k 2 / m 1: {}; k 2 / m 2: {}; k 1 / m 1: {}; k 1 / m 0.5: {}. "
                              "Doubling the mass at constant stiffness halves the blade's frequency squared like halving the "
                              "stiffness, yet the thesis found that the stiffness, not the mass, drives the stabilisation; compare "
@@ -604,9 +749,9 @@ void runStudy(const RunOptions& o) {
                     b.config.prop.blade.k_scale == c.config.prop.blade.k_scale && b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
                     const Analysis *x = find(c.name), *y = find(b.name);
                     if (x && y)
-                        r << fmt::format("* **C_D,min sensitivity.** {} with C_D,min = {:g}: {}; with the thesis' {:g}: {}. The "
-                                         "unusually high thesis drag (0.15) enters the TM through the trim and the linearised "
-                                         "drag terms; HR ignores it.\n",
+                        r << fmt::format("* **C_D,min sensitivity.** {} with C_D,min = {:g}: {}; with the propeller file's {:g}: {}. "
+                                         "The profile drag enters the TM through the trim and the linearised drag terms; HR "
+                                         "ignores it.\n",
                                          c.label, c.config.prop.aero.cd_min, fmtVU(x->v_f), prop.aero.cd_min, fmtVU(y->v_f));
                 }
     for (const auto& c : st.cases)
@@ -617,9 +762,9 @@ void runStudy(const RunOptions& o) {
                     b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
                     const Analysis *x = find(c.name), *y = find(b.name);
                     if (x && y)
-                        r << fmt::format("* **Lift deficiency.** {} (Jones-Wagner lift lag per strip): {}; quasi-steady strips (the "
-                                         "thesis' model): {}. HR with Theodorsen's lag (one C(k) at 0.75 R) flutters ~22 % above "
-                                         "quasi-steady HR for this propeller (README \"Houbolt-Reed\").\n",
+                        r << fmt::format("* **Lift deficiency.** {} (Jones-Wagner lift lag per strip): {}; quasi-steady strips: {} "
+                                         "(the structure file's HR propeller takes its lag from its key lift_lag, README "
+                                         "\"Houbolt-Reed\").\n",
                                          c.label, fmtVU(x->v_f), fmtVU(y->v_f));
                 }
     {  // maps at a common speed, ordered by their unstable area (thesis Fig. 3.7)
@@ -633,8 +778,9 @@ void runStudy(const RunOptions& o) {
             std::stable_sort(list.begin(), list.end());
             r << fmt::format("* **Stability maps at {:.1f} m/s** (unstable grid points, smallest first): ", V);
             for (std::size_t i = 0; i < list.size(); ++i) r << fmt::format("{}{} {}", i ? ", " : "", list[i].second, list[i].first);
-            r << ". Thesis Fig. 3.7 at V_D: nominal < m 0.5 < k 2 / m 2 < k 2 (stiffness, more than mass or frequency, sets the "
-                 "unstable area).\n";
+            r << (thesis_study ? ". Thesis Fig. 3.7 at V_D: nominal < m 0.5 < k 2 / m 2 < k 2 (stiffness, more than mass or "
+                                 "frequency, sets the unstable area).\n"
+                               : ".\n");
         }
     }
     r << "\n## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
