@@ -36,11 +36,19 @@ public:
     void calcPrescribedPositionDot(const State& s, int nq, Real* qd) const override { fill(s.getTime(), qd, 1); }
     void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdd) const override { fill(s.getTime(), qdd, 2); }
     void hubAcc(double t, double qdd_bushing[6]) const { fill(t, qdd_bushing, 2); }
+    // the smooth piece of the motion the integrator is in (HubMotion::breaks); -1: HubMotion::eval. Set between
+    // steps by the integrating loop, which owns the System (one per thread); changing it invalidates nothing,
+    // so it is only changed at a break, where both pieces agree in position and velocity.
+    void setPiece(int k) { piece_ = m_.evalPiece ? k : -1; }
+    const HubMotion& motion() const { return m_; }
 
 private:
     void fill(double t, Real* out, int which) const {
         double q[6], qd[6], qdd[6];
-        m_.eval(t, q, qd, qdd);
+        if (piece_ >= 0)
+            m_.evalPiece(t, piece_, q, qd, qdd);
+        else
+            m_.eval(t, q, qd, qdd);
         const double* v = which == 0 ? q : which == 1 ? qd : qdd;
         for (int i = 0; i < 6; ++i) {
             const double x = mirror_ ? kMirror[i] * v[i] : v[i];
@@ -49,6 +57,7 @@ private:
     }
     HubMotion m_;
     bool mirror_;
+    int piece_ = -1;
 };
 
 class SpinMotion : public Motion::Custom::Implementation {
@@ -283,6 +292,8 @@ private:
 
 public:
     void shareAccelerations(std::shared_ptr<PrescribedAccelerations> a) { shared_acc_ = std::move(a); }
+    // the prescribed motion changed at the current time (CarrierMotion::setPiece): evaluate it anew
+    void forgetAccelerations() const { (shared_acc_ ? *shared_acc_ : own_acc_).t = std::nan(""); }
     const ModalBladeData& d_;
     AeroDefinition aero_;
     SimSettings set_;

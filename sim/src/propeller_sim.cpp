@@ -26,6 +26,12 @@ namespace whirl::sim {
 
 const char* toString(BladeModel b) { return b == BladeModel::Rigid ? "rigid" : b == BladeModel::Modal ? "modal" : "chain"; }
 const char* toString(Inflow i) { return i == Inflow::Momentum ? "momentum" : "none"; }
+const char* toString(StepPolicy p) { return p == StepPolicy::Free ? "free" : "capped"; }
+StepPolicy parseStepPolicy(const std::string& s) {
+    if (s == "free") return StepPolicy::Free;
+    if (s == "capped") return StepPolicy::Capped;
+    throw InputError("command line", 0, "--step", "must be one of free|capped", s);
+}
 Inflow parseInflow(const std::string& s) {
     if (s == "none") return Inflow::None;
     if (s == "momentum") return Inflow::Momentum;
@@ -43,14 +49,20 @@ HubMotion HubMotion::none() {
 HubMotion HubMotion::raisedCosine(int dof, double A, double T, double t0) {
     if (dof < 0 || dof > 5) throw Error("hub DOF must be 0..5");
     HubMotion m;
-    m.eval = [=](double t, double q[6], double qd[6], double qdd[6]) {
+    const double w = 2 * kPi / T;
+    // piece 1 (t0 <= t <= t0 + T): the cosine; pieces 0 and 2: at rest
+    m.evalPiece = [=](double t, int piece, double q[6], double qd[6], double qdd[6]) {
         for (int i = 0; i < 6; ++i) q[i] = qd[i] = qdd[i] = 0;
+        if (piece != 1) return;
         const double s = t - t0;
-        if (s <= 0 || s >= T) return;
-        const double w = 2 * kPi / T;
         q[dof] = 0.5 * A * (1 - std::cos(w * s));
         qd[dof] = 0.5 * A * w * std::sin(w * s);
         qdd[dof] = 0.5 * A * w * w * std::cos(w * s);
+    };
+    m.breaks = {t0, t0 + T};
+    m.eval = [=, f = m.evalPiece](double t, double q[6], double qd[6], double qdd[6]) {
+        const double s = t - t0;
+        f(t, s <= 0 || s >= T ? 0 : 1, q, qd, qdd);
     };
     return m;
 }
@@ -162,6 +174,11 @@ struct PropellerSystem {
     }
     void setAlphaRef(const std::vector<double>& a) {
         for (auto* f : prop->force) f->setAlphaRef(a);
+    }
+    // integrate the smooth piece k of the hub motion next (HubMotion::breaks)
+    void setPiece(int k) {
+        motion->setPiece(k);
+        for (auto* f : prop->force) f->forgetAccelerations();
     }
     void setInducedVelocity(const std::vector<double>& vi) {
         for (auto* f : prop->force) f->setInducedVelocity(vi);
@@ -440,7 +457,7 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
 }
 
 std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion, double t_end, double dt_out,
-                                                         double t_first) const {
+                                                         double t_first, SimulationStats* stats) const {
     const Impl& m = *impl_;
     if (!(dt_out > 0) || !(t_end >= 0)) throw Error("simulate: need dt_out > 0 and t_end >= 0");
     ensureSteady();  // the run starts from the steady state
@@ -455,6 +472,8 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
     for (int k = 0; k < nb; ++k) groups[k % ng].push_back(k);
     std::vector<std::vector<HubLoadSample>> per(ng, std::vector<HubLoadSample>(ns));
     std::vector<std::string> errors(ng);
+    SimulationStats acc_stats;
+    std::mutex stats_mutex;
     auto runGroup = [&](int g) {
         try {
             PropellerSystem b(m.prop, m.data, m.set, groups[g], motion, m.eta_ss, cd);
@@ -478,22 +497,96 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
             }
             RungeKuttaMersonIntegrator integ(b.system);
             integ.setAccuracy(m.set.accuracy);
-            integ.setMaximumStepSize(dt_out);
-            integ.setAllowInterpolation(false);  // step exactly to each sample: no interpolation error in the loads
+            State s;  // a sample's state realized to Acceleration (allocated once, refilled from the integrator)
+            auto sampleFrom = [&](const State& si, int i) {
+                if (si.getSystemStage() >= Stage::Acceleration) return sample(si, i);
+                if (s.getSystemStage() < Stage::Model) s = si;  // the first sample: allocate
+                s.setTime(si.getTime());
+                s.updY() = si.getY();
+                b.system.realize(s, Stage::Acceleration);
+                sample(s, i);
+            };
+            auto addStats = [&]() {
+                std::lock_guard<std::mutex> lock(stats_mutex);
+                acc_stats.steps += integ.getNumStepsTaken();
+                acc_stats.attempts += integ.getNumStepsAttempted();
+                acc_stats.realizations += integ.getNumRealizations();
+            };
+            if (m.set.step == StepPolicy::Capped) {
+                integ.setMaximumStepSize(dt_out);
+                integ.setAllowInterpolation(false);  // step exactly to each sample
+                integ.initialize(b.state);
+                for (int i = 0; i < ns; ++i) {
+                    const double t = t_first + i * dt_out;
+                    while (integ.getTime() < t - 1e-14 * std::max(1.0, t)) integ.stepTo(t);
+                    sampleFrom(integ.getState(), i);
+                }
+                addStats();
+                return;
+            }
+            // Free stepping: the integrator's own steps (one per stepTo call), never past the next break of the
+            // motion, where the next smooth piece starts afresh; each sample from the cubic Hermite interpolant of
+            // the step containing it (the values and derivatives at the step's ends, as Simbody's own
+            // interpolation, without its copy of the whole State per sample), realized in one reused State.
+            const std::vector<double>& br = motion.breaks;
+            const double t_last = t_first + (ns - 1) * dt_out, eps = 1e-14 * std::max(1.0, t_last);
+            std::size_t piece = 0;
+            while (piece < br.size() && br[piece] <= b.state.getTime()) ++piece;
+            b.setPiece(static_cast<int>(piece));
+            integ.setAllowInterpolation(false);
+            integ.setReturnEveryInternalStep(true);
             integ.initialize(b.state);
-            State s;
-            for (int i = 0; i < ns; ++i) {
+            b.system.realize(integ.getState(), Stage::Acceleration);  // (no-op where the integrator has done it)
+            double t0 = integ.getTime(), t1 = t0;
+            Vector y0 = integ.getState().getY(), f0 = integ.getState().getYDot(), y1 = y0, f1 = f0, y;
+            auto sampleAt = [&](int i) {
                 const double t = t_first + i * dt_out;
-                while (integ.getTime() < t - 1e-14 * std::max(1.0, t)) integ.stepTo(t);
-                const State& si = integ.getState();
-                if (si.getSystemStage() >= Stage::Acceleration) {
-                    sample(si, i);
-                } else {
-                    s = si;
-                    b.system.realize(s, Stage::Acceleration);
-                    sample(s, i);
+                if (s.getSystemStage() < Stage::Model) s = integ.getState();  // the first sample: allocate
+                if (std::abs(t - t1) <= eps) {
+                    y = y1;
+                } else {  // cubic Hermite on [t0, t1]
+                    const double h = t1 - t0, th = (t - t0) / h, th2 = th * th, th3 = th2 * th;
+                    const double a0 = 2 * th3 - 3 * th2 + 1, a1 = -2 * th3 + 3 * th2, b0 = h * (th3 - 2 * th2 + th),
+                                 b1 = h * (th3 - th2);
+                    y.resize(y0.size());
+                    for (int k = 0; k < y0.size(); ++k) y[k] = a0 * y0[k] + a1 * y1[k] + b0 * f0[k] + b1 * f1[k];
+                }
+                s.setTime(t);
+                s.updY() = y;
+                b.system.prescribe(s);
+                b.system.realize(s, Stage::Acceleration);
+                sample(s, i);
+            };
+            int i = 0;
+            while (i < ns) {
+                while (i < ns && t_first + i * dt_out <= t1 + eps) sampleAt(i++);
+                if (i == ns) break;
+                const double limit = piece < br.size() ? std::min(br[piece], t_last) : t_last;
+                integ.stepTo(limit);
+                b.system.realize(integ.getState(), Stage::Acceleration);
+                t0 = t1;
+                y0 = y1;
+                f0 = f1;
+                t1 = integ.getTime();
+                y1 = integ.getState().getY();
+                f1 = integ.getState().getYDot();
+                if (piece < br.size() && t1 >= br[piece] - eps) {
+                    // at the break: the samples before it from this step, then the next piece from this state
+                    while (i < ns && t_first + i * dt_out < t1 - eps) sampleAt(i++);
+                    addStats();
+                    integ.resetAllStatistics();
+                    State sb = integ.getState();
+                    ++piece;
+                    b.setPiece(static_cast<int>(piece));
+                    sb.setTime(sb.getTime());  // invalidates everything realized with the previous piece
+                    integ.initialize(sb);
+                    b.system.realize(integ.getState(), Stage::Acceleration);
+                    t0 = t1 = integ.getTime();
+                    y0 = y1 = integ.getState().getY();
+                    f0 = f1 = integ.getState().getYDot();
                 }
             }
+            addStats();
         } catch (const std::exception& e) {
             errors[g] = e.what();
         }
@@ -507,6 +600,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
     }
     for (const auto& e : errors)
         if (!e.empty()) throw Error("simulate: " + e);
+    if (stats) *stats = acc_stats;
     std::vector<HubLoadSample> out(ns);
     for (int i = 0; i < ns; ++i) {
         out[i].t = per[0][i].t;

@@ -30,6 +30,13 @@ const char* toString(BladeModel b);
 // Rotations are body-fixed x-y-z angles (small in practice).
 struct HubMotion {
     std::function<void(double t, double q[6], double qd[6], double qdd[6])> eval;
+    // Times (s, ascending) where the motion is not smooth (the raised cosine's acceleration jumps at its
+    // edges), and the motion of each smooth piece continued to its closed ends: piece k lies between
+    // breaks[k-1] and breaks[k] (piece 0 before breaks[0]); evalPiece(t, k, ...) = eval(t, ...) inside piece k.
+    // The free-stepping integrator (StepPolicy::Free) stops exactly at each break and integrates every piece
+    // with its own smooth motion, so no step straddles a jump. Empty: the motion is smooth.
+    std::vector<double> breaks;
+    std::function<void(double t, int piece, double q[6], double qd[6], double qdd[6])> evalPiece;
     static HubMotion none();
     // raised cosine A (1 - cos(2 pi (t - t0)/T)) / 2 on [t0, t0 + T] in DOF `dof` (0..5)
     static HubMotion raisedCosine(int dof, double amplitude, double width, double t0 = 0.0);
@@ -60,6 +67,16 @@ enum class Inflow { None, Momentum };
 const char* toString(Inflow i);         // "none" | "momentum"
 Inflow parseInflow(const std::string& s);  // throws InputError (key --inflow)
 
+// How simulate() steps its RK-Merson integrator (numerics only: the loads agree within the accuracy;
+// tests/test_tm_regression.cpp holds the TMs of both to 1e-4).
+//   Free:   steps as long as the error control allows, stopping exactly at the breaks of the hub motion
+//           (HubMotion::breaks); the loads at the output times from the integrator's interpolated states.
+//   Capped: the step capped at the output interval and a stop at every output time (Whirl's integration
+//           before the free stepping; several times slower, kept for the benchmarks' comparison).
+enum class StepPolicy { Free, Capped };
+const char* toString(StepPolicy p);         // "free" | "capped"
+StepPolicy parseStepPolicy(const std::string& s);  // throws InputError (key --step)
+
 struct SimSettings {
     BladeModel blades = BladeModel::Modal;
     int n_modes = 3;            // modal blades
@@ -75,6 +92,14 @@ struct SimSettings {
     int threads = 0;            // simulate(): blade groups integrated in parallel threads (0 = all cores, 1 = one
                                 // System with all blades; the results do not depend on it beyond round-off)
     Inflow inflow = Inflow::None;  // axial induced velocity (see Inflow); None = the thesis' model
+    StepPolicy step = StepPolicy::Free;  // integrator stepping (see StepPolicy)
+};
+
+// Integrator work of one simulate() call, summed over its blade groups (threads).
+struct SimulationStats {
+    long steps = 0;         // steps taken
+    long attempts = 0;      // steps attempted (taken + rejected by the error control)
+    long realizations = 0;  // realizations of the System (the right-hand-side evaluations, and more)
 };
 
 struct HubLoadSample {
@@ -135,7 +160,9 @@ public:
     // concurrently on one object.
     // Samples at t_first + i dt_out <= t_end (t_first = dt_out / 2 keeps samples off the pulse edges, where the
     // raised cosine's acceleration jumps: the midpoint rule then integrates the DFT exactly across them).
-    std::vector<HubLoadSample> simulate(const HubMotion& motion, double t_end, double dt_out, double t_first = 0.0) const;
+    // stats: if given, the integrator's work is written there.
+    std::vector<HubLoadSample> simulate(const HubMotion& motion, double t_end, double dt_out, double t_first = 0.0,
+                                        SimulationStats* stats = nullptr) const;
 
     // Hub loads (as in simulate) with the hub held at the static displacement q (no hub rates), the blade
     // states frozen at the steady state, averaged over one blade passage (n_azimuth instants): the

@@ -1,0 +1,74 @@
+// Exploration (not a test): the integrator step policy and accuracy against the TM. For modal blades (3 and 6
+// modes) at V = 142 m/s, pitch_075 = 41 deg, the default pulse: one theta pulse run per setting (CPU seconds,
+// steps, rejected steps, realizations) and the identified TM's largest deviation from the capped-step TM at
+// accuracy 1e-6 (the settings before free stepping), per column, relative to the column maximum, 0..30 Hz.
+//   explore_step [n_modes ...]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <vector>
+
+#include "whirl/identify/identify.hpp"
+
+using namespace whirl;
+
+namespace {
+double columnDeviation(const identify::PointTM& a, const identify::PointTM& b, int j) {
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < b.freq.size() && b.freq[k] <= 30.0 + 1e-9; ++k)
+        for (int i = 0; i < 6; ++i) {
+            num = std::max(num, std::abs(a.at(k, i, j) - b.at(k, i, j)));
+            den = std::max(den, std::abs(b.at(k, i, j)));
+        }
+    return num / den;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    const double V = 142.0, pitch = 41 * kDegToRad;
+    std::vector<int> modes;
+    for (int a = 1; a < argc; ++a) modes.push_back(std::atoi(argv[a]));
+    if (modes.empty()) modes = {3, 6};
+    struct Setting {
+        sim::StepPolicy step;
+        double accuracy;
+    };
+    const std::vector<Setting> settings = {{sim::StepPolicy::Capped, 1e-6}, {sim::StepPolicy::Free, 1e-3}, {sim::StepPolicy::Free, 1e-4}, {sim::StepPolicy::Free, 1e-5},
+                                           {sim::StepPolicy::Free, 1e-6},   {sim::StepPolicy::Free, 1e-7},
+                                           {sim::StepPolicy::Free, 1e-8}};
+    for (int n : modes) {
+        identify::PointTM base;
+        for (const Setting& st : settings) {
+            identify::IdentifySettings is;
+            is.sim.blades = sim::BladeModel::Modal;
+            is.sim.n_modes = n;
+            is.sim.step = st.step;
+            is.sim.accuracy = st.accuracy;
+            is.threads = 1;
+            sim::SimSettings ss = is.sim;
+            ss.v = V;
+            ss.pitch_075 = pitch;
+            ss.threads = 1;
+            sim::PropellerSimulation sim(p, ss);
+            sim.solveSteady();
+            const identify::PulseSettings& ps = is.pulse;
+            sim::SimulationStats stats, ref_stats;
+            const std::clock_t c0 = std::clock();
+            sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
+            const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+            const std::clock_t c1 = std::clock();
+            sim.simulate(sim::HubMotion::none(), ps.record(), ps.dt(), 0.5 * ps.dt(), &ref_stats);
+            const double cpu_ref = double(std::clock() - c1) / CLOCKS_PER_SEC;
+            const identify::PointTM tm = identify::identifyPoint(p, is, V, pitch);
+            if (st.step == sim::StepPolicy::Capped) base = tm;
+            std::printf("modes %d, %s, accuracy %.0e: pulse run %.3f s CPU (%.1fx real time), %ld steps, %ld rejected, %ld "
+                        "realizations; reference run %.3f s CPU, %ld steps; TM vs capped 1e-6: y %.2e, theta %.2e\n",
+                        n, sim::toString(st.step), st.accuracy, cpu, ps.record() / cpu, stats.steps, stats.attempts - stats.steps,
+                        stats.realizations, cpu_ref, ref_stats.steps, columnDeviation(tm, base, 1), columnDeviation(tm, base, 4));
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
