@@ -34,7 +34,7 @@ using namespace whirl::identify;
 struct IdentifyOptions {
     std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one";
     SpeedOptions speeds;
-    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = 1e-6;
+    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
     bool all_dofs = false, axial = false, json = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;

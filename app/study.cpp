@@ -53,7 +53,7 @@ const Schema& simulationSchema() {
     static const Schema s = [] {
         Schema s("simulation", "Simbody propeller settings shared by the cases (sim/propeller_sim.hpp).");
         s.real("rho", "kg/m^3", "Air density; default: the propeller file's operating.rho").nonNegative();
-        s.real("accuracy", "-", "RK-Merson accuracy").def(1e-6).positive().atMost(1e-2);
+        s.real("accuracy", "-", "RK-Merson accuracy (free steps; see README, Performance)").def(identify::identificationSimDefaults().accuracy).positive().atMost(1e-2);
         s.integer("n_modes", "Blade modes of modal blades (thesis: 3)").def(3.0).atLeast(1).atMost(30);
         s.integer("n_segments", "Segments of chain blades").def(12.0).atLeast(2).atMost(100);
         s.boolean("unsteady_lift", "Jones two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)").def(false);

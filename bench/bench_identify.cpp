@@ -1,13 +1,18 @@
-// Identification speed (issue 4): in one run, on this machine,
-//   * one modal pulse run: PropellerSimulation::simulate of the reference propeller (3 modes, windmilling at
-//     V_D) under the default pulse (raised cosine 1/30 s, 50 samples per width, 50 widths = 1.67 s simulated);
+// Identification speed: in one run, on this machine, the identification's settings (free steps, accuracy 1e-4:
+// identify::identificationSimDefaults) against the settings before free stepping (steps capped at the sample
+// interval, accuracy 1e-6), measured in the same run:
+//   * one modal pulse run: PropellerSimulation::simulate of the reference propeller (3 and 6 modes, windmilling
+//     at V_D) under the default pulse (raised cosine 1/30 s, 50 samples per width, 50 widths = 1.67 s simulated),
+//     one core: simulated seconds per CPU second ("x real time");
 //   * a full modal TM set of one configuration: 25 speeds 0.2..1.4 V_D, windmilling trim, reference + y + theta
-//     pulse runs per speed (identify::runSweep into a fresh folder), with --jobs 1 and --jobs 2;
-// and the speed-up jobs 2 / jobs 1. Goal (issue 4): the full set under 60 s on 2 cores, speed-up >= 1.8.
+//     pulse runs per speed (identify::runSweep into a fresh folder), with --jobs 1 and --jobs 2 (the old settings
+//     with --jobs 2 only: a minute more);
+// and the ratios. Goals: a pulse run >= 10x real time, the full set < 10 s on 2 cores, speed-up 1 -> 2 jobs >= 1.8.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -27,21 +32,31 @@ std::map<std::string, double>& wall() {
     return m;
 }
 
-identify::ConfigSpec modalSet() {
+// old = the settings before free stepping
+identify::ConfigSpec modalSet(bool old = false, int n_modes = 3) {
     identify::ConfigSpec c;
     c.name = "bench_modal";
     c.prop = reference();
     c.set.sim.blades = sim::BladeModel::Modal;
-    c.set.sim.n_modes = 3;
+    c.set.sim.n_modes = n_modes;
     c.set.sim.rho = c.prop.operating.rho;
+    if (old) {
+        c.set.sim.step = sim::StepPolicy::Capped;
+        c.set.sim.accuracy = 1e-6;
+    }
     c.trim = "windmill";
     c.linearity = identify::LinearityCheck::None;
     for (int i = 0; i <= 24; ++i) c.v.push_back((0.2 + 0.05 * i) * c.prop.operating.v_dive);
     return c;
 }
 
+std::string policy(bool old) { return old ? "old" : "new"; }
+
+// args: n_modes, old (1: capped steps at accuracy 1e-6)
 void BM_ModalPulseRun(benchmark::State& st) {
-    const identify::ConfigSpec c = modalSet();
+    const int n_modes = static_cast<int>(st.range(0));
+    const bool old = st.range(1) != 0;
+    const identify::ConfigSpec c = modalSet(old, n_modes);
     sim::SimSettings s = c.set.sim;
     s.threads = 1;
     s.v = c.prop.operating.v_dive;
@@ -49,22 +64,29 @@ void BM_ModalPulseRun(benchmark::State& st) {
     sim::PropellerSimulation sim(c.prop, s);
     sim.solveSteady();
     const identify::PulseSettings& ps = c.set.pulse;
-    double w = 0;
+    double cpu = 0;
     int n = 0;
+    sim::SimulationStats stats;
     for (auto _ : st) {
-        const auto t0 = std::chrono::steady_clock::now();
-        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt());
+        const std::clock_t c0 = std::clock();
+        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
         benchmark::DoNotOptimize(r.data());
-        w += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
         ++n;
     }
     st.counters["simulated_s"] = ps.record();
-    wall()["pulse"] = w / n;
+    st.counters["x_real_time"] = ps.record() / (cpu / n);
+    st.counters["steps"] = static_cast<double>(stats.steps);
+    st.counters["realizations"] = static_cast<double>(stats.realizations);
+    wall()["pulse" + std::to_string(n_modes) + policy(old)] = cpu / n;
 }
 
+// args: jobs, old
 void BM_FullModalTmSet(benchmark::State& st) {
     const int jobs = static_cast<int>(st.range(0));
-    const std::string dir = (std::filesystem::temp_directory_path() / ("whirl-bench-identify-" + std::to_string(jobs))).string();
+    const bool old = st.range(1) != 0;
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / ("whirl-bench-identify-" + std::to_string(jobs) + policy(old))).string();
     double w = 0;
     int n = 0;
     for (auto _ : st) {
@@ -73,28 +95,38 @@ void BM_FullModalTmSet(benchmark::State& st) {
         o.out_dir = dir;
         o.jobs = jobs;
         const auto t0 = std::chrono::steady_clock::now();
-        auto r = identify::runSweep({modalSet()}, o);
+        auto r = identify::runSweep({modalSet(old)}, o);
         benchmark::DoNotOptimize(r.data());
         w += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ++n;
     }
     std::filesystem::remove_all(dir);
-    wall()["jobs" + std::to_string(jobs)] = w / n;
+    wall()["jobs" + std::to_string(jobs) + policy(old)] = w / n;
 }
 }  // namespace
 
-BENCHMARK(BM_ModalPulseRun)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_FullModalTmSet)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ModalPulseRun)->Args({3, 1})->Args({3, 0})->Args({6, 1})->Args({6, 0})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_FullModalTmSet)->Args({1, 0})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
     auto& m = wall();
-    if (m.count("pulse") && m.count("jobs1") && m.count("jobs2"))
-        std::printf("modal pulse run %.2f s wall (%.2f s simulated); full modal TM set (25 V x 3 runs): jobs 1 %.1f s, jobs 2 %.1f s, "
-                    "speed-up %.2f (goal: < 60 s on 2 cores, >= 1.8)\n",
-                    m["pulse"], identify::PulseSettings().record(), m["jobs1"], m["jobs2"], m["jobs1"] / m["jobs2"]);
+    const double T = identify::PulseSettings().record();
+    for (int n : {3, 6})
+        if (m.count("pulse" + std::to_string(n) + "old") && m.count("pulse" + std::to_string(n) + "new")) {
+            const double a = m["pulse" + std::to_string(n) + "old"], b = m["pulse" + std::to_string(n) + "new"];
+            std::printf("modal pulse run, %d modes, one core (%.2f s simulated): old %.3f s CPU (%.1fx real time), new %.3f s CPU "
+                        "(%.1fx real time; goal >= 10x), new/old speed-up %.2f\n",
+                        n, T, a, T / a, b, T / b, a / b);
+        }
+    if (m.count("jobs1new") && m.count("jobs2new")) {
+        std::printf("full modal TM set (25 V x 3 runs), new: jobs 1 %.1f s, jobs 2 %.1f s wall (goal < 10 s), speed-up %.2f (goal >= 1.8)",
+                    m["jobs1new"], m["jobs2new"], m["jobs1new"] / m["jobs2new"]);
+        if (m.count("jobs2old")) std::printf("; old jobs 2 %.1f s, old/new %.2f", m["jobs2old"], m["jobs2old"] / m["jobs2new"]);
+        std::printf("\n");
+    }
     benchmark::Shutdown();
     return 0;
 }

@@ -5,8 +5,8 @@
 //
 // The reference file tests/data/tm_reference.csv was written by this program,
 //     build/tests/test_tm_regression --write-reference tests/data/tm_reference.csv
-// from the code of main before free stepping (commit f50c1f9); with the capped step policy the same flag
-// reproduces it (checked by CappedPolicyReproducesTheReference below).
+// from the code of main before free stepping (commit f50c1f9); the flag now runs the capped step policy at
+// accuracy 1e-6 (capped()), which reproduces it to round-off (CappedStepsReproduceTheReference below).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,6 +58,13 @@ std::vector<Case> cases() {
     return out;
 }
 
+// the integration before free stepping: step capped at the sample interval, accuracy 1e-6
+Case capped(Case c) {
+    c.set.sim.step = sim::StepPolicy::Capped;
+    c.set.sim.accuracy = 1e-6;
+    return c;
+}
+
 struct Tm {
     std::vector<double> freq;                               // Hz
     std::map<int, std::vector<std::complex<double>>> col;  // column j -> [f][row i]
@@ -107,7 +114,7 @@ void writeReference(const std::string& path) {
          "case,freq_hz,row,col,re,im\n";
     char buf[256];
     for (const Case& c : cases()) {
-        const Tm t = identified(c);
+        const Tm t = identified(capped(c));
         for (int j : kCols)
             for (std::size_t k = 0; k < t.freq.size(); ++k)
                 for (int i = 0; i < 6; ++i) {
@@ -147,6 +154,13 @@ void compare(const Case& c, const Tm& t, const std::map<std::string, Tm>& ref, d
 TEST(TmRegression, DefaultSettingsReproduceTheReferenceTm) {
     const auto ref = readReference();
     for (const Case& c : cases()) compare(c, identified(c), ref, 1e-4);
+}
+
+// The capped steps at accuracy 1e-6 are the reference's own settings: the same TM to round-off (the 3-mode case;
+// the others cost minutes with capped steps).
+TEST(TmRegression, CappedStepsReproduceTheReference) {
+    const auto ref = readReference();
+    compare(capped(cases().front()), identified(capped(cases().front())), ref, 1e-12);
 }
 
 int main(int argc, char** argv) {

@@ -1,5 +1,6 @@
 #include "whirl/identify/identify.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -59,6 +60,17 @@ std::array<std::array<double, 6>, 6> quarterTurnX() {
     return Q;
 }
 
+sim::SimSettings identificationSimDefaults() {
+    sim::SimSettings s;
+    s.step = sim::StepPolicy::Free;
+    s.accuracy = 1e-4;
+    return s;
+}
+
+double identificationAccuracy(const sim::SimSettings& s) {
+    return s.blades == sim::BladeModel::Chain ? std::min(s.accuracy, 1e-6) : s.accuracy;
+}
+
 const char* toString(PulseShape s) { return s == PulseShape::RaisedCosine ? "raised_cosine" : "gaussian"; }
 
 PulseShape parsePulseShape(const std::string& s) {
@@ -98,6 +110,7 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     ss.v = v;
     ss.pitch_075 = pitch_075;
     ss.threads = 1;  // parallel over the runs instead (the blades of one run share one System)
+    ss.accuracy = identificationAccuracy(ss);
     sim::PropellerSimulation sim(prop, ss);
     PointTM out;
     out.v = v;

@@ -30,9 +30,11 @@ std::string describeCommon(const ConfigSpec& c) {
     if (s.blades == sim::BladeModel::Modal) d += fmt::format(" n_modes {}", s.n_modes);
     if (s.blades == sim::BladeModel::Chain) d += fmt::format(" n_segments {}", s.n_segments);
     d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; RK-Merson accuracy {:.17g}, eta_unit {:.17g}, "
-                     "alpha_unit {:.17g}, largest step = sample interval, no interpolation",
-                     prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", s.accuracy, s.eta_unit,
-                     s.alpha_unit);
+                     "alpha_unit {:.17g}, {}",
+                     prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", identificationAccuracy(s),
+                     s.eta_unit, s.alpha_unit,
+                     s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
+                                                       : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
     d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
                      toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
     d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));

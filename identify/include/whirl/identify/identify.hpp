@@ -26,9 +26,9 @@ const char* toString(PulseShape s);
 PulseShape parsePulseShape(const std::string& s);  // "raised_cosine" | "gaussian"; throws whirl::Error
 
 // The thesis (Table 3.3) integrates with 402 fixed time steps per pulse width. Whirl's RK-Merson is adaptive
-// (error-controlled at SimSettings::accuracy); its largest step is the output sample interval
-// width / samples_per_width, and the responses are sampled (for the FFT) at the cell midpoints of that grid.
-// 50 samples per width change H by ~1e-4 relative against 402 (tests/test_identify_quality.cpp) at 1/8 the cost.
+// (error-controlled at SimSettings::accuracy, free stepping: sim::StepPolicy), and the responses are sampled (for
+// the FFT) at the cell midpoints of the grid width / samples_per_width. 50 samples per width change H by ~1e-4
+// relative against 402 (tests/test_identify_quality.cpp).
 struct PulseSettings {
     PulseShape shape = PulseShape::RaisedCosine;
     double f_max = 30.0;          // Hz, band covered by the TM (thesis Table 3.3)
@@ -42,8 +42,17 @@ struct PulseSettings {
     double record() const { return dt() * (samples() - 1); }
 };
 
+// The identification's default simulation settings: sim::SimSettings with accuracy 1e-4 (free stepping). Against
+// the step capped at the sample interval at accuracy 1e-6 (Whirl's integration before free stepping) the TM moves
+// by < 1e-5 of each column's maximum below 30 Hz (tests/test_tm_regression.cpp) at a fraction of the cost
+// (bench/bench_identify.cpp, README "Performance").
+// Chain blades integrate their joint angles unscaled (modal and lag states are scaled by eta_unit, alpha_unit), so
+// the identification runs them at min(accuracy, 1e-6): at 1e-4 their TM moves by 4 % (tests/test_tm_regression.cpp).
+sim::SimSettings identificationSimDefaults();
+double identificationAccuracy(const sim::SimSettings& s);  // the accuracy identifyPoint integrates at
+
 struct IdentifySettings {
-    sim::SimSettings sim;        // blade model, modes, rho, accuracy (v and pitch set per point)
+    sim::SimSettings sim = identificationSimDefaults();  // blade model, modes, rho, accuracy (v and pitch set per point)
     PulseSettings pulse;
     bool axial = false;          // also identify the x and phi columns
     bool all_dofs = false;       // excite all six DOFs (no mirroring) and report the mirror error
