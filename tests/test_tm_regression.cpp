@@ -58,10 +58,13 @@ std::vector<Case> cases() {
     return out;
 }
 
-// the integration before free stepping: step capped at the sample interval, accuracy 1e-6
+// The integration before free stepping: step capped at the sample interval, accuracy 1e-6; chain blades at 1e-8,
+// where their TM has converged (capped steps at 1e-6 leave it 1.9e-4 of the theta column's maximum from the
+// converged one, free steps at 1e-8 agree with capped steps at 1e-8 to < 1e-6: the chain's joint angles are
+// unscaled states, see identify::identificationAccuracy).
 Case capped(Case c) {
     c.set.sim.step = sim::StepPolicy::Capped;
-    c.set.sim.accuracy = 1e-6;
+    c.set.sim.accuracy = c.set.sim.blades == sim::BladeModel::Chain ? 1e-8 : 1e-6;
     return c;
 }
 
@@ -108,7 +111,7 @@ void writeReference(const std::string& path) {
          "# written by: build/tests/test_tm_regression --write-reference tests/data/tm_reference.csv\n"
          "# propeller models/propeller.yaml, V = 142 m/s, pitch_075 = 41 deg, rho = 1.255 kg/m^3, raised-cosine pulse\n"
          "# 5e-4 m / rad of width 1/30 s, 50 samples per width; integration: RK-Merson, accuracy 1e-6, step capped at\n"
-         "# the output interval (the settings before free stepping)\n"
+         "# the output interval (the settings before free stepping); chain blades at accuracy 1e-8 (converged)\n"
          "# H[row i][column j] = hub load i / hub DOF j in the hub frame (conventions.hpp); rows Fx Fy Fz (N) Mx My Mz\n"
          "# (N m), columns y (m, j = 1) and theta (rad, j = 4)\n"
          "case,freq_hz,row,col,re,im\n";
