@@ -191,10 +191,10 @@ void registerIdentifyCommands(CLI::App& app) {
         c->add_option("--amplitude", o->amplitude, "Pulse amplitude (m or rad)")->check(CLI::PositiveNumber);
         c->add_option("--record-widths", o->widths, "Record length in pulse widths")->check(CLI::Range(2, 1000));
         c->add_option("--samples-per-width", o->samples,
-                      "Output samples per pulse width, also the largest integrator step (thesis: 402 fixed steps)")
+                      "Output samples per pulse width (thesis: 402 fixed steps)")
             ->check(CLI::Range(8, 100000));
         c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian");
-        c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy")->check(CLI::Range(1e-14, 1e-2));
+        c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");
         c->add_option("--linearity", o->linearity,

@@ -38,7 +38,7 @@ const Schema& pulseSchema() {
         s.choice("shape", {"raised_cosine", "gaussian"}, "Pulse shape").def("raised_cosine");
         s.real("f_max", "Hz", "Band covered by the TM; the raised cosine is 1/f_max wide").def(30.0).positive();
         s.real("amplitude", "m | rad", "Pulse amplitude").def(5e-4).positive();
-        s.integer("samples_per_width", "Output samples per pulse width, also the largest integrator step (thesis: 402 "
+        s.integer("samples_per_width", "Output samples per pulse width (thesis: 402 "
                                        "fixed steps; 50 change H by ~1e-4)")
             .def(50.0)
             .atLeast(8)
@@ -53,7 +53,7 @@ const Schema& simulationSchema() {
     static const Schema s = [] {
         Schema s("simulation", "Simbody propeller settings shared by the cases (sim/propeller_sim.hpp).");
         s.real("rho", "kg/m^3", "Air density; default: the propeller file's operating.rho").nonNegative();
-        s.real("accuracy", "-", "RK-Merson accuracy (free steps; see README, Performance)").def(identify::identificationSimDefaults().accuracy).positive().atMost(1e-2);
+        s.real("accuracy", "-", "RK-Merson accuracy of the identification (free steps; chain blades at most 1e-8; README \"Performance\")").def(identify::identificationSimDefaults().accuracy).positive().atMost(1e-2);
         s.integer("n_modes", "Blade modes of modal blades (thesis: 3)").def(3.0).atLeast(1).atMost(30);
         s.integer("n_segments", "Segments of chain blades").def(12.0).atLeast(2).atMost(100);
         s.boolean("unsteady_lift", "Jones two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)").def(false);

@@ -7,7 +7,9 @@
 // first 0.5 s after the pulse, where the blade response is largest). Reported per configuration:
 //   wall_per_sim_s  wall-clock seconds per simulated second on this machine;
 //   cpu_per_sim_s   process CPU seconds per simulated second.
-// After the benchmarks the ratios chain/modal and modal/rigid of the one-core figure are printed.
+// After the benchmarks the ratios chain/modal and modal/rigid of the one-core figure are printed, and the
+// cost of the step policy before free stepping (steps capped at the output interval: "old", StepPolicy::Capped)
+// against free steps (StepPolicy::Free, the default), both at accuracy 1e-6, for modal and chain blades.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -31,8 +33,9 @@ std::map<std::string, double>& onecore() {
     return m;
 }
 
-void runSim(benchmark::State& st, BladeModel model, int n, double t_sim, const char* name) {
+void runSim(benchmark::State& st, BladeModel model, int n, double t_sim, const char* name, bool old = false) {
     SimSettings set;
+    if (old) set.step = StepPolicy::Capped;
     set.blades = model;
     set.n_modes = model == BladeModel::Modal ? n : set.n_modes;
     set.n_segments = model == BladeModel::Chain ? n : set.n_segments;
@@ -63,11 +66,15 @@ void runSim(benchmark::State& st, BladeModel model, int n, double t_sim, const c
 void BM_Rigid(benchmark::State& st) { runSim(st, BladeModel::Rigid, 0, 1.0, "rigid"); }
 void BM_Modal3(benchmark::State& st) { runSim(st, BladeModel::Modal, 3, 0.5, "modal3"); }
 void BM_Chain12(benchmark::State& st) { runSim(st, BladeModel::Chain, 12, 0.1, "chain12"); }
+void BM_Modal3Old(benchmark::State& st) { runSim(st, BladeModel::Modal, 3, 0.5, "modal3old", true); }
+void BM_Chain12Old(benchmark::State& st) { runSim(st, BladeModel::Chain, 12, 0.1, "chain12old", true); }
 }  // namespace
 
 BENCHMARK(BM_Rigid)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Modal3)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Chain12)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Modal3Old)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Chain12Old)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
@@ -79,6 +86,10 @@ int main(int argc, char** argv) {
                     "chain/rigid %.0f\n",
                     m["rigid"], m["modal3"], m["chain12"], m["modal3"] / m["rigid"], m["chain12"] / m["modal3"],
                     m["chain12"] / m["rigid"]);
+    for (const char* b : {"modal3", "chain12"})
+        if (m.count(b) && m.count(std::string(b) + "old"))
+            std::printf("%s: capped steps %.3f, free steps %.3f CPU s per simulated s: old/new %.2f (chain goal >= 5)\n", b,
+                        m[std::string(b) + "old"], m[b], m[std::string(b) + "old"] / m[b]);
     benchmark::Shutdown();
     return 0;
 }

@@ -33,7 +33,7 @@ struct PulseSettings {
     PulseShape shape = PulseShape::RaisedCosine;
     double f_max = 30.0;          // Hz, band covered by the TM (thesis Table 3.3)
     double amplitude = 5e-4;      // m or rad
-    int samples_per_width = 50;   // output samples per pulse width (also the integrator's largest step)
+    int samples_per_width = 50;   // output samples per pulse width (the capped step policy: also the largest step)
     int record_widths = 50;       // record length in pulse widths (thesis Table 3.3)
     // the pulse's time scale: the raised cosine's width 1/f_max (the Gaussian is also sampled on this grid)
     double width() const { return 1.0 / f_max; }
