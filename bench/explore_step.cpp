@@ -67,6 +67,16 @@ int main(int argc, char** argv) {
                         "realizations; reference run %.3f s CPU, %ld steps; TM vs capped 1e-6: y %.2e, theta %.2e\n",
                         n, sim::toString(st.step), st.accuracy, cpu, ps.record() / cpu, stats.steps, stats.attempts - stats.steps,
                         stats.realizations, cpu_ref, ref_stats.steps, columnDeviation(tm, base, 1), columnDeviation(tm, base, 4));
+            if (st.step == sim::StepPolicy::Free && st.accuracy == 1e-4) {  // the steady loads for the reference run
+                identify::IdentifySettings nr = is;
+                nr.reference_run = false;
+                const std::clock_t c2 = std::clock();
+                const identify::PointTM t2 = identify::identifyPoint(p, nr, V, pitch);
+                std::printf("modes %d, free, accuracy 1e-4, steady loads instead of the reference run: TM vs capped 1e-6: y %.2e, "
+                            "theta %.2e; vs with the reference run: y %.2e, theta %.2e (%.2f s CPU)\n",
+                            n, columnDeviation(t2, base, 1), columnDeviation(t2, base, 4), columnDeviation(t2, tm, 1),
+                            columnDeviation(t2, tm, 4), double(std::clock() - c2) / CLOCKS_PER_SEC);
+            }
             std::fflush(stdout);
         }
     }

@@ -58,11 +58,13 @@ std::vector<Case> cases() {
     return out;
 }
 
-// The integration before free stepping: step capped at the sample interval, accuracy 1e-6; chain blades at 1e-8,
+// The identification before free stepping: a reference run without pulse, steps capped at the sample interval,
+// accuracy 1e-6; chain blades at 1e-8,
 // where their TM has converged (capped steps at 1e-6 leave it 1.9e-4 of the theta column's maximum from the
 // converged one, free steps at 1e-8 agree with capped steps at 1e-8 to < 1e-6: the chain's joint angles are
 // unscaled states, see identify::identificationAccuracy).
 Case capped(Case c) {
+    c.set.reference_run = true;
     c.set.sim.step = sim::StepPolicy::Capped;
     c.set.sim.accuracy = c.set.sim.blades == sim::BladeModel::Chain ? 1e-8 : 1e-6;
     return c;
@@ -153,7 +155,8 @@ void compare(const Case& c, const Tm& t, const std::map<std::string, Tm>& ref, d
 }
 }  // namespace
 
-// The default settings (free stepping) against the reference: within 1e-4 of each column's maximum.
+// The default settings (free steps at accuracy 1e-4, the steady loads for the reference run of modal blades)
+// against the reference: within 1e-4 of each column's maximum.
 TEST(TmRegression, DefaultSettingsReproduceTheReferenceTm) {
     const auto ref = readReference();
     for (const Case& c : cases()) compare(c, identified(c), ref, 1e-4);

@@ -137,10 +137,20 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     for (int d : dofs) runs.push_back({d, ps.amplitude});
     if (set.linearity) runs.push_back({4, 0.5 * ps.amplitude});
     std::vector<std::vector<sim::HubLoadSample>> res(runs.size());
-    parallelFor(runs.size(), set.threads, [&](std::size_t r) {
+    // the reference run: chain blades always; modal and rigid blades only when asked (their steady state is exact,
+    // KINSOL: the steady loads change the TM by < 5e-7 of a column's maximum, bench/explore_step; a drift of the
+    // pulse runs shows in end_residual)
+    const bool reference_run = set.reference_run || ss.blades == sim::BladeModel::Chain;
+    const std::size_t first = reference_run ? 0 : 1;
+    parallelFor(runs.size() - first, set.threads, [&](std::size_t k) {
+        const std::size_t r = k + first;
         spdlog::debug("identify V = {:.2f} m/s: run {} ({})", v, r, runs[r].dof < 0 ? "reference" : kDofNames[runs[r].dof]);
         res[r] = sim.simulate(runs[r].dof < 0 ? sim::HubMotion::none() : pulseMotion(ps, runs[r].dof, runs[r].A), t_end, dt, t0);
     });
+    if (!reference_run) {  // the steady loads in place of the reference run
+        res[0] = res[1];
+        for (auto& smp : res[0]) smp.load = out.steady.load;
+    }
     const auto& ref = res[0];
     // the pulse itself, sampled like the responses
     auto pulseSamples = [&](double A) {

@@ -37,6 +37,8 @@ std::string describeCommon(const ConfigSpec& c) {
                                                        : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
     d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
                      toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
+    d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
+                                                                 : "; pulse runs minus the steady loads (no reference run)";
     d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
     if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
     else d += fmt::format("; trim {}", c.trim);

@@ -59,6 +59,10 @@ struct IdentifySettings {
     bool axial = false;          // also identify the x and phi columns
     bool all_dofs = false;       // excite all six DOFs (no mirroring) and report the mirror error
     bool linearity = false;      // repeat the theta pulse at half amplitude and report the H change
+    // subtract a simulated run without pulse from the pulse runs; false: subtract the steady loads instead (one run
+    // fewer per point; the TM changes by < 5e-7 of each column's maximum, bench/explore_step). Chain blades always
+    // have the reference run (not measured for them).
+    bool reference_run = false;
     int threads = 0;             // simulation runs (reference, pulses) in parallel (0 = all cores); results
                                  // do not depend on it
 };
