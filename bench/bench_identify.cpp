@@ -1,6 +1,6 @@
 // Identification speed: in one run, on this machine, the identification's settings (free steps, accuracy 1e-4:
-// identify::identificationSimDefaults) against the settings before free stepping (steps capped at the sample
-// interval, accuracy 1e-6), measured in the same run:
+// identify::identificationSimDefaults; the steady loads for the reference run) against the settings before free
+// stepping (steps capped at the sample interval, accuracy 1e-6, a simulated reference run), in the same run:
 //   * one modal pulse run: PropellerSimulation::simulate of the reference propeller (3 and 6 modes, windmilling
 //     at V_D) under the default pulse (raised cosine 1/30 s, 50 samples per width, 50 widths = 1.67 s simulated),
 //     one core: simulated seconds per CPU second ("x real time");
@@ -41,6 +41,7 @@ identify::ConfigSpec modalSet(bool old = false, int n_modes = 3) {
     c.set.sim.n_modes = n_modes;
     c.set.sim.rho = c.prop.operating.rho;
     if (old) {
+        c.set.reference_run = true;
         c.set.sim.step = sim::StepPolicy::Capped;
         c.set.sim.accuracy = 1e-6;
     }
