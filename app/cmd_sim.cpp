@@ -63,7 +63,7 @@ ordered_json pointJson(const TrimPoint& tp, Inflow inflow) {
 }
 
 struct Common {
-    std::string file, blades = "modal", trim, inflow = "none";
+    std::string file, blades = "modal", trim, inflow = "none", step = toString(SimSettings().step);
     SpeedOptions speeds;
     int modes = 3, segments = 12;
     double rho = -1, pitch = 0, accuracy = 1e-6;
@@ -81,6 +81,7 @@ void addCommon(CLI::App* c, Common& o, bool trim_required) {
     c->add_option("--modes", o.modes, "Blade modes of the modal blade")->check(CLI::Range(1, 30));
     c->add_option("--inflow", o.inflow, "Axial inflow: none (thesis strips) | momentum (annulus BEM, frozen in the time runs)");
     c->add_option("--accuracy", o.accuracy, "RK-Merson integration accuracy")->check(CLI::Range(1e-14, 1e-2));
+    c->add_option("--step", o.step, "Integrator stepping: free (error-controlled steps) | capped (steps capped at the output interval)");
     o.rho_opt = c->add_option("--rho", o.rho, "Air density (kg/m^3); default: operating.rho of the file");
     c->add_flag("--json", o.json, "JSON summary on stdout");
 }
@@ -92,6 +93,7 @@ SimSettings settingsOf(const Common& o, const PropellerDefinition& p) {
     set.n_segments = o.segments;
     set.accuracy = o.accuracy;
     set.inflow = parseInflow(o.inflow);
+    set.step = parseStepPolicy(o.step);
     set.rho = o.rho_opt->count() ? o.rho : p.operating.rho;
     if (!(set.rho >= 0)) throw InputError("command line", 0, "--rho", "air density must be >= 0", fmt::format("{:g}", set.rho));
     return set;
@@ -206,7 +208,7 @@ void runSimulate(const Common& o, double v, const std::string& motion, double t_
                        "inflow: {}\n",
                        toString(set.blades), set.blades == BladeModel::Rigid ? 0 : set.n_modes, v, set.rho,
                        set.pitch_075 * kRadToDeg, o.trim.empty() ? "none" : o.trim, toString(set.inflow));
-    csv << "# hub motion: " << (motion.empty() ? "none" : motion) << "; integrator: RK-Merson, accuracy " << set.accuracy << "\n";
+    csv << "# hub motion: " << (motion.empty() ? "none" : motion) << "; integrator: RK-Merson, accuracy " << set.accuracy << ", " << toString(set.step) << " steps\n";
     csv << "# frame: loads by the propeller on the hub (carrier frame, P), moments about the hub centre; rotation "
         << toString(p.rotation) << "\n";
     csv << "t,Fx,Fy,Fz,Mx,My,Mz,tip_flap,tip_lag,tip_torsion\n";
