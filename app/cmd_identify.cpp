@@ -34,7 +34,7 @@ using namespace whirl::identify;
 struct IdentifyOptions {
     std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one";
     SpeedOptions speeds;
-    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = 1e-6;
+    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
     bool all_dofs = false, axial = false, json = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
@@ -191,10 +191,10 @@ void registerIdentifyCommands(CLI::App& app) {
         c->add_option("--amplitude", o->amplitude, "Pulse amplitude (m or rad)")->check(CLI::PositiveNumber);
         c->add_option("--record-widths", o->widths, "Record length in pulse widths")->check(CLI::Range(2, 1000));
         c->add_option("--samples-per-width", o->samples,
-                      "Output samples per pulse width, also the largest integrator step (thesis: 402 fixed steps)")
+                      "Output samples per pulse width (thesis: 402 fixed steps)")
             ->check(CLI::Range(8, 100000));
         c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian");
-        c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy")->check(CLI::Range(1e-14, 1e-2));
+        c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");
         c->add_option("--linearity", o->linearity,

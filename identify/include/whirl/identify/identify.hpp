@@ -26,14 +26,14 @@ const char* toString(PulseShape s);
 PulseShape parsePulseShape(const std::string& s);  // "raised_cosine" | "gaussian"; throws whirl::Error
 
 // The thesis (Table 3.3) integrates with 402 fixed time steps per pulse width. Whirl's RK-Merson is adaptive
-// (error-controlled at SimSettings::accuracy); its largest step is the output sample interval
-// width / samples_per_width, and the responses are sampled (for the FFT) at the cell midpoints of that grid.
-// 50 samples per width change H by ~1e-4 relative against 402 (tests/test_identify_quality.cpp) at 1/8 the cost.
+// (error-controlled at SimSettings::accuracy, free stepping: sim::StepPolicy), and the responses are sampled (for
+// the FFT) at the cell midpoints of the grid width / samples_per_width. 50 samples per width change H by ~1e-4
+// relative against 402 (tests/test_identify_quality.cpp).
 struct PulseSettings {
     PulseShape shape = PulseShape::RaisedCosine;
     double f_max = 30.0;          // Hz, band covered by the TM (thesis Table 3.3)
     double amplitude = 5e-4;      // m or rad
-    int samples_per_width = 50;   // output samples per pulse width (also the integrator's largest step)
+    int samples_per_width = 50;   // output samples per pulse width (the capped step policy: also the largest step)
     int record_widths = 50;       // record length in pulse widths (thesis Table 3.3)
     // the pulse's time scale: the raised cosine's width 1/f_max (the Gaussian is also sampled on this grid)
     double width() const { return 1.0 / f_max; }
@@ -42,12 +42,27 @@ struct PulseSettings {
     double record() const { return dt() * (samples() - 1); }
 };
 
+// The identification's default simulation settings: sim::SimSettings with accuracy 1e-4 (free stepping). Against
+// the step capped at the sample interval at accuracy 1e-6 (Whirl's integration before free stepping) the TM moves
+// by < 1e-5 of each column's maximum below 30 Hz (tests/test_tm_regression.cpp) at a fraction of the cost
+// (bench/bench_identify.cpp, README "Performance").
+// Chain blades integrate their joint angles unscaled (modal and lag states are scaled by eta_unit, alpha_unit), so
+// the identification runs them at min(accuracy, 1e-8): at 1e-4 their TM moves by 4 %, at 1e-6 by 1.9e-4 of the
+// column maximum (tests/test_tm_regression.cpp); their steps are limited by stability, not accuracy, so 1e-8 costs
+// about what 1e-6 does.
+sim::SimSettings identificationSimDefaults();
+double identificationAccuracy(const sim::SimSettings& s);  // the accuracy identifyPoint integrates at
+
 struct IdentifySettings {
-    sim::SimSettings sim;        // blade model, modes, rho, accuracy (v and pitch set per point)
+    sim::SimSettings sim = identificationSimDefaults();  // blade model, modes, rho, accuracy (v and pitch set per point)
     PulseSettings pulse;
     bool axial = false;          // also identify the x and phi columns
     bool all_dofs = false;       // excite all six DOFs (no mirroring) and report the mirror error
     bool linearity = false;      // repeat the theta pulse at half amplitude and report the H change
+    // subtract a simulated run without pulse from the pulse runs; false: subtract the steady loads instead (one run
+    // fewer per point; the TM changes by < 5e-7 of each column's maximum, bench/explore_step). Chain blades always
+    // have the reference run (not measured for them).
+    bool reference_run = false;
     int threads = 0;             // simulation runs (reference, pulses) in parallel (0 = all cores); results
                                  // do not depend on it
 };
