@@ -19,7 +19,7 @@ structure_file: tuned-btf.yaml
 trim: windmill
 speeds: {from: 0.2, to: 1.4, step: 0.05}      # x V_D: 25 speeds (thesis §3.1.3)
 pulse: {shape: raised_cosine, f_max: 30, amplitude: 5.0e-4, samples_per_width: 50, record_widths: 50}
-simulation: {accuracy: 1.0e-6, n_modes: 3, unsteady_lift: false, linearity: one}
+simulation: {accuracy: 1.0e-4, n_modes: 3, unsteady_lift: false, linearity: one}
 cases:
   - {name: tm_rigid, label: "TM rigid, windmilling", blades: rigid, mask: mask1, quick: true, thesis_modes: [{mode: 6, v: 160.39}]}
   - {name: tm_k1, label: "TM k 1, windmilling", blades: modal, k_scale: 1, mask: mask1, thesis_modes: [{mode: 6, v: 162.34}]}

@@ -21,7 +21,7 @@ structure_file: tuned-wf.yaml
 trim: windmill
 speeds: {from: 0.2, to: 1.4, step: 0.05}      # x V_D: 25 speeds (thesis §3.1.3)
 pulse: {shape: raised_cosine, f_max: 30, amplitude: 5.0e-4, samples_per_width: 50, record_widths: 50}
-simulation: {accuracy: 1.0e-6, n_modes: 3, unsteady_lift: false, linearity: one}
+simulation: {accuracy: 1.0e-4, n_modes: 3, unsteady_lift: false, linearity: one}
 cases:
   # windmilling, rigid blades: the masks of the axial DOFs (thesis §4.1.4, Figs. 5.3/5.4)
   - {name: tm_rigid, label: "TM rigid (mask 1)", blades: rigid, mask: mask1, quick: true,
