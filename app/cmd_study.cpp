@@ -499,7 +499,8 @@ void runStudy(const RunOptions& o) {
             fs::create_directories(d);
             const ordered_json mj = analyseMap(a->model, V, grid, st.method, d);
             maps.push_back({{"analysis", m.name}, {"v_m_s", V}, {"dir", d}, {"n_unstable", mj["n_unstable"]},
-                            {"n_points", mj["x"]["values"].size() * mj["y"]["values"].size()}, {"n_boundary", mj["boundary"].size()}});
+                            {"n_points", mj["x"]["values"].size() * mj["y"]["values"].size()}, {"n_boundary", mj["boundary"].size()},
+                            {"converged", mj["converged"]}, {"n_not_converged", mj["n_not_converged"]}});
             if (o.plots) {
                 const std::string why = plot("plot_map.py", {d + "/map.json", "--out", dir + "/plots/map_" + name + ".png"}, log);
                 if (!why.empty()) spdlog::warn("plot of map {}: {}", name, why);
@@ -666,8 +667,14 @@ void runStudy(const RunOptions& o) {
             for (std::size_t k = 0; k < msgs.size() && k < 5; ++k) conv += fmt::format("  * {}\n", msgs[k].get<std::string>());
             if (msgs.size() > 5) conv += fmt::format("  * ... {} more in `flutter/{}/flutter.json`\n", msgs.size() - 5, a.name);
         }
+        for (const auto& m : maps)
+            if (!m["converged"].get<bool>())
+                conv += fmt::format("* **map {} at {:.1f} m/s**: NOT CONVERGED at {} grid or boundary points (`{}/map.json`)\n",
+                                    m["analysis"].get<std::string>(), m["v_m_s"].get<double>(), m["n_not_converged"].get<int>(),
+                                    m["dir"].get<std::string>());
         r << "## Convergence\n\n"
-          << (conv.empty() ? std::string("Every root at every speed and every flutter point converged (no warnings).\n\n")
+          << (conv.empty() ? std::string("Every root at every speed, every flutter point and every map point converged (no "
+                                         "warnings).\n\n")
                            : "Results marked NOT CONVERGED are not to be used before the cause is removed.\n\n" + conv + "\n");
     }
     r << "## Discussion\n\n";
@@ -850,8 +857,10 @@ void runStudy(const RunOptions& o) {
         r << "## Stability maps\n\n| analysis | V (m/s) | unstable grid points | boundary points | plot |\n|---|---|---|---|---|\n";
         for (const auto& m : maps) {
             const std::string name = fmt::format("{}_V{:.1f}", m["analysis"].get<std::string>(), m["v_m_s"].get<double>());
-            r << fmt::format("| {} | {:.1f} | {} of {} | {} | {} |\n", m["analysis"].get<std::string>(), m["v_m_s"].get<double>(),
-                             m["n_unstable"].get<std::size_t>(), m["n_points"].get<std::size_t>(), m["n_boundary"].get<std::size_t>(),
+            r << fmt::format("| {} | {:.1f} | {} of {}{} | {} | {} |\n", m["analysis"].get<std::string>(), m["v_m_s"].get<double>(),
+                             m["n_unstable"].get<std::size_t>(), m["n_points"].get<std::size_t>(),
+                             m["converged"].get<bool>() ? "" : fmt::format(" (NOT CONVERGED at {})", m["n_not_converged"].get<int>()),
+                             m["n_boundary"].get<std::size_t>(),
                              o.plots ? fmt::format("![map](plots/map_{}.png)", name) : "-");
         }
         r << fmt::format("\nGrid: `{}` (structure file parameters).\n\n", grid);

@@ -370,15 +370,17 @@ public:
         for (std::size_t j = 0; j < n; ++j) {
             const Root& r = assigned[j];
             const double k = sys.reducedFrequency(std::max(r.s.imag(), 0.0));
+            // k only where the model has a reference length (airframe aerodynamics)
+            const std::string ktext = std::isfinite(k) ? fmt::format(", k = {:.4g}", k) : std::string();
             if (!r.converged)
-                warn(fmt::format("flutter ({}): mode {} at V = {:.6g} m/s, k = {:.4g} (f = {:.4g} Hz): iteration did not "
+                warn(fmt::format("flutter ({}): mode {} at V = {:.6g} m/s{} (f = {:.4g} Hz): iteration did not "
                                  "converge in {} iterations",
-                                 toString(o_.method), j + 1, V, k, r.s.imag() / (2 * kPi), r.iterations));
+                                 toString(o_.method), j + 1, V, ktext, r.s.imag() / (2 * kPi), r.iterations));
             const double link = mac(prev[j].q, r.q);
             if (link < o_.min_mac_warning)
-                warn(fmt::format("flutter ({}): mode {} at V = {:.6g} m/s, k = {:.4g}: weak tracking link (MAC {:.3f} to "
+                warn(fmt::format("flutter ({}): mode {} at V = {:.6g} m/s{}: weak tracking link (MAC {:.3f} to "
                                  "the previous speed); refine the speed steps",
-                                 toString(o_.method), j + 1, V, k, link));
+                                 toString(o_.method), j + 1, V, ktext, link));
         }
         return assigned;
     }
