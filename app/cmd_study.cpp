@@ -707,7 +707,10 @@ void runStudy(const RunOptions& o) {
     std::map<std::pair<double, double>, const Analysis*> km;
     for (const auto& c : st.cases) {
         const Analysis* a = find(c.name);
-        if (!a || c.config.set.sim.blades != sim::BladeModel::Modal) continue;
+        // one analysis per blade variant of the study's trim: no shared TM sets (masks, slipstream), no other trims
+        if (!a || c.config.set.sim.blades != sim::BladeModel::Modal || !c.tm_of.empty() || c.slipstream ||
+            c.config.trim != configs.front().trim)
+            continue;
         km[{c.config.prop.blade.k_scale, c.config.prop.blade.m_scale}] = a;
         if (c.config.prop.blade.m_scale == 1.0 && c.config.prop.aero.cd_min == prop.aero.cd_min) trend.push_back({c.config.prop.blade.k_scale, a});
     }
