@@ -222,6 +222,11 @@ std::string twinPylons() {
            "    added_polar_inertia: 3.093\n    hub_modes:\n" + cols(false) +
            "flutter: {rho: 1.255, v_min: 28.4, v_max: 198.8, n_speeds: 121, method: g}\n";
 }
+// `whirl run --quick --json --no-plots` of a study text written into dir, output folder out
+Result runQuickStudy(const fs::path& dir, const std::string& study, const fs::path& out) {
+    writeFile(dir / "study.yaml", study);
+    return runWhirl({"run", (dir / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"}, dir);
+}
 }  // namespace
 
 TEST(Run, QuickStudyEndToEnd) {
@@ -382,10 +387,8 @@ TEST(Run, SharedTmSetMasksAndPerModeTable) {
             "quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61, map_grid: \"omega_theta=40:100:5,omega_psi=40:100:5\"}\n";
     study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + prop);
     study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
-    writeFile(tmp.path() / "study.yaml", study);
     const fs::path out = tmp.path() / "run";
-    const Result r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"},
-                              tmp.path());
+    const Result r = runQuickStudy(tmp.path(), study, out);
     ASSERT_EQ(r.code, 0) << r;
     const json s = json::parse(r.out);
     // one TM set for the three analyses
@@ -469,10 +472,8 @@ TEST(Run, TunedWfAircraftQuickStudy) {
         const std::string rel = std::string(f).substr(std::string(f).find(": ") + 2);
         study.replace(study.find(f), std::string(f).size(), key + ": " + kSource + "/models/aircraft/" + rel);
     }
-    writeFile(tmp.path() / "study.yaml", study);
     const fs::path out = tmp.path() / "run";
-    const Result r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"},
-                              tmp.path());
+    const Result r = runQuickStudy(tmp.path(), study, out);
     ASSERT_EQ(r.code, 0) << r;
     const json s = json::parse(r.out);
     ASSERT_TRUE(fs::exists(out / "structure" / "modal-nastran.yaml"));
