@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <optional>
 #include <thread>
 #include <tuple>
@@ -736,6 +737,15 @@ void runStudy(const RunOptions& o) {
                                     "{}{}. ", n, above, above == n ? "is stabilising" : "is not uniformly stabilising",
                                     thesis_study ? (above == n ? ", as in the thesis" : ", unlike the thesis") : "");
         }
+        // the softest blade against the next stiffer one (trend sorted stiffest first)
+        if (trend.size() >= 2) {
+            const auto& soft = trend.back();
+            const auto& next = trend[trend.size() - 2];
+            if (std::isfinite(soft.second->v_f) && (!std::isfinite(next.second->v_f) || soft.second->v_f < next.second->v_f))
+                r << fmt::format("The softest blade (k {:g}) flutters below the next stiffer one (k {:g}): very soft blades "
+                                 "destabilise again. ",
+                                 soft.first, next.first);
+        }
         r << "\n";
     }
     {
@@ -777,6 +787,34 @@ void runStudy(const RunOptions& o) {
                                          "\"Houbolt-Reed\").\n",
                                          c.label, fmtVU(x->v_f), fmtVU(y->v_f));
                 }
+    {  // the same blade variant at other trims (own TM sets, same mask, no slipstream factor): what the thrust changes
+        std::map<std::tuple<int, double, double, double, bool, std::string>, std::vector<const StudyCase*>> byBlade;
+        for (const auto& c : st.cases) {
+            if (!find(c.name) || !c.tm_of.empty() || c.slipstream) continue;
+            const auto& cf = c.config;
+            byBlade[{static_cast<int>(cf.set.sim.blades), cf.prop.blade.k_scale, cf.prop.blade.m_scale, cf.prop.aero.cd_min,
+                     cf.set.sim.unsteady_lift, c.mask}]
+                .push_back(&c);
+        }
+        for (const auto& [key, list] : byBlade) {
+            std::set<std::string> trims;
+            for (const StudyCase* c : list) trims.insert(c->config.trim);
+            if (trims.size() < 2 || list.size() != trims.size()) continue;
+            const Analysis* base = nullptr;
+            for (const StudyCase* c : list)
+                if (c->config.trim == "windmill") base = find(c->name);
+            r << "* **Trims.** ";
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                const Analysis* a = find(list[i]->name);
+                r << fmt::format("{}{} ({}): {}", i ? "; " : "", list[i]->label, list[i]->config.trim, fmtVU(a->v_f));
+                if (base && a != base && std::isfinite(a->v_f) && std::isfinite(base->v_f))
+                    r << fmt::format(" ({:+.1f} % against windmilling)", 100 * (a->v_f / base->v_f - 1));
+            }
+            r << (st.steady_loads == "none" ? ". The TM analyses leave out the steady-load term of the thrust and shaft torque "
+                                              "(flutter.steady_loads none, docs/steady-loads.md).\n"
+                                            : ".\n");
+        }
+    }
     {  // analyses of one TM set that differ in the mask or the slipstream factors: what each changes
         std::map<std::string, std::vector<const StudyCase*>> byTm;
         for (const auto& c : st.cases)
