@@ -29,7 +29,7 @@ print(f"{label:34s} {wall:8.1f} s  ({len(j['analyses'])} analyses; TM points com
       f"wall / 10 min = {wall / 600:.3f}")
 PY
 }
-echo "whirl $("$WHIRL" --version 2>/dev/null | head -1), jobs $JOBS, $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "$("$WHIRL" --version 2>/dev/null | head -1), jobs $JOBS, $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 run "Tuned WF, TM sets identified" models/aircraft/study-tuned-wf.yaml "$T/wf"
 run "Tuned WF, TM sets cached" models/aircraft/study-tuned-wf.yaml "$T/wf"
 mkdir -p "$T/btf/tm" && cp -r "$T/wf/tm/points" "$T/btf/tm/"
