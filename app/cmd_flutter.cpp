@@ -528,17 +528,10 @@ MacxPair solvePair(const std::string& fa, const std::string& fb, double V, const
     SolverOptions oa, ob;
     oa.method = method_s.empty() ? p.ma.method : (method_s == "pk" ? Method::PK : Method::GMethod);
     ob.method = method_s.empty() ? p.mb.method : (method_s == "pk" ? Method::PK : Method::GMethod);
-    // one speed: "unstable already at the first speed" is no news here (the eigenvectors are what is asked for)
-    const auto level = spdlog::get_level();
-    spdlog::set_level(std::max(level, spdlog::level::err));
-    try {
-        p.ra = solveFlutter(p.ma.model, {V}, oa);
-        p.rb = solveFlutter(p.mb.model, {V}, ob);
-    } catch (...) {
-        spdlog::set_level(level);
-        throw;
-    }
-    spdlog::set_level(level);
+    // one speed: the modes are what is asked for, not flutter points ("unstable at the first speed" is no news)
+    oa.find_flutter_points = ob.find_flutter_points = false;
+    p.ra = solveFlutter(p.ma.model, {V}, oa);
+    p.rb = solveFlutter(p.mb.model, {V}, ob);
     return p;
 }
 

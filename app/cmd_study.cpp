@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <optional>
@@ -347,43 +348,40 @@ struct Analysis {
     bool converged = true;         // every root and flutter point of the analysis converged
 };
 
-void firstOnset(Analysis& a) {
-    for (const auto& fp : a.json["flutter_points"]) {
-        if (!fp["onset"].get<bool>()) continue;
-        const double v = fp["v_m_s"].get<double>();
-        if (!std::isfinite(a.v_f) || v < a.v_f) {
-            a.v_f = v;
-            a.f_f = fp["f_hz"].get<double>();
-            a.mode = fp["name"].get<std::string>();
-            if (fp.contains("whirl") && !fp["whirl"].get<std::string>().empty()) a.mode += " (" + fp["whirl"].get<std::string>() + ")";
-            a.below = fp["below_range"].get<bool>();
-            a.divergence = fp["divergence"].get<bool>();
-        }
-    }
-    a.converged = a.json["converged"].get<bool>();
-}
-
-// The lowest onset of one structural mode (1-based) of an analysis
+// The lowest onset of one structural mode (1-based; 0: of any mode) of an analysis
 struct ModeOnset {
     double v_f = NAN, f_f = NAN;
-    bool below = false;
+    bool below = false, divergence = false;
     std::string name, whirl;
 };
 
 ModeOnset modeOnset(const Analysis& a, int mode) {
     ModeOnset o;
-    for (const auto& m : a.json["modes"])
-        if (m["mode"].get<int>() == mode) o.name = m["name"].get<std::string>();
+    if (mode > 0)
+        for (const auto& m : a.json["modes"])
+            if (m["mode"].get<int>() == mode) o.name = m["name"].get<std::string>();
     for (const auto& fp : a.json["flutter_points"]) {
-        if (!fp["onset"].get<bool>() || fp["mode"].get<int>() != mode) continue;
+        if (!fp["onset"].get<bool>() || (mode > 0 && fp["mode"].get<int>() != mode)) continue;
         const double v = fp["v_m_s"].get<double>();
         if (std::isfinite(o.v_f) && v >= o.v_f) continue;
         o.v_f = v;
         o.f_f = fp["f_hz"].get<double>();
         o.below = fp["below_range"].get<bool>();
+        o.divergence = fp["divergence"].get<bool>();
         o.whirl = fp.contains("whirl") ? fp["whirl"].get<std::string>() : "";
+        if (mode == 0) o.name = fp["name"].get<std::string>();
     }
     return o;
+}
+
+void firstOnset(Analysis& a) {
+    const ModeOnset o = modeOnset(a, 0);
+    a.v_f = o.v_f;
+    a.f_f = o.f_f;
+    a.mode = o.name + (o.whirl.empty() ? "" : " (" + o.whirl + ")");
+    a.below = o.below;
+    a.divergence = o.divergence;
+    a.converged = a.json["converged"].get<bool>();
 }
 
 // V_F as the report shows it: "<= V" when unstable from the first speed, marked when not converged
@@ -395,6 +393,61 @@ std::string vfText(const Analysis& a) {
 
 std::string fmtV(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "stable"; }
 std::string fmtVU(double v) { return std::isfinite(v) ? fmt::format("{:.2f} m/s", v) : "stable"; }
+
+// The report's table of case pairs that differ only in the blade strips' aerodynamics (quasi-steady, Jones-Wagner
+// lift lag), with the thesis' value beside when the study gives one, and which strip model comes nearer it.
+// V_F "stable" counts as the top speed of the range (a bound: the distance to the thesis is then at least that).
+std::string liftLagSection(const std::vector<std::pair<const StudyCase*, const StudyCase*>>& pairs,
+                           const std::function<const Analysis*(const std::string&)>& find, double v_top) {
+    const bool thesis = std::any_of(pairs.begin(), pairs.end(), [](auto& p) { return p.first->thesis_v || p.second->thesis_v; });
+    auto bounded = [&](double v) { return std::isfinite(v) ? v : v_top; };
+    auto distance = [&](double v, double vt) { return std::abs(std::log(bounded(v) / bounded(vt))); };
+    std::string t = "## Strip aerodynamics: quasi-steady vs Jones-Wagner lift lag\n\nEach row: two TM sets that differ only "
+                    "in the blade strips' aerodynamics, quasi-steady (lift in phase with the angle of attack) or with the lift "
+                    "lag of Wagner's indicial function in Jones' two-state approximation per strip (README \"The "
+                    "multibody propeller\").\n\n";
+    t += thesis ? "| blades | quasi-steady V_F (m/s) | Wagner lag V_F (m/s) | Wagner / quasi-steady | thesis V_F (m/s) | nearer the thesis |\n"
+                  "|---|---|---|---|---|---|\n"
+                : "| blades | quasi-steady V_F (m/s) | Wagner lag V_F (m/s) | Wagner / quasi-steady |\n|---|---|---|---|\n";
+    int n = 0, nq = 0, nw = 0;
+    std::string between;
+    for (const auto& [qc, wc] : pairs) {
+        const Analysis *q = find(qc->name), *w = find(wc->name);
+        const std::string ratio = std::isfinite(q->v_f) && std::isfinite(w->v_f) ? fmt::format("{:.3f}", w->v_f / q->v_f) : "-";
+        t += fmt::format("| {} | {} | {} | {}", qc->label, vfText(*q), vfText(*w), ratio);
+        if (thesis) {
+            const std::optional<double> th = qc->thesis_v ? qc->thesis_v : wc->thesis_v;
+            if (!th) {
+                t += " | - | - |\n";
+                continue;
+            }
+            const double dq = distance(q->v_f, *th), dw = distance(w->v_f, *th);
+            ++n;
+            std::string nearer = "equal";
+            if (dq + 1e-12 < dw) nearer = "quasi-steady", ++nq;
+            else if (dw + 1e-12 < dq) nearer = "Wagner lag", ++nw;
+            t += fmt::format(" | {} | {} |\n", fmtV(*th), nearer);
+            if (std::isfinite(q->v_f) && std::isfinite(w->v_f) && std::isfinite(*th) &&
+                (*th - q->v_f) * (*th - w->v_f) < 0)
+                between += fmt::format("{}{} ({:.0f} % of the way from the quasi-steady to the Wagner-lag V_F)",
+                                       between.empty() ? "" : ", ", qc->label, 100 * (*th - q->v_f) / (w->v_f - q->v_f));
+        } else {
+            t += " |\n";
+        }
+    }
+    t += fmt::format("\n\"stable\": no onset up to {:.1f} m/s (counted as that speed when compared with the thesis).\n\n", v_top);
+    if (thesis && n > 0) {
+        t += fmt::format("Nearer the thesis: the quasi-steady strips in {} of {} rows, the Wagner-lag strips in {}{}. ", nq, n, nw,
+                         n - nq - nw > 0 ? fmt::format(", equal in {}", n - nq - nw) : "");
+        if (!between.empty())
+            t += "The thesis' value lies between the two strip models for " + between +
+                 ": this fits a thesis strip model (\"unsteady strip theory\", §3.1.1, the model not named) with less lift lag "
+                 "than Wagner's function, or a thesis blade that differs from ours (the thesis gives no planform). ";
+        t += "The lag delays the blade lift behind the angle of attack of the whirl motion; the rows above show by how much "
+             "that changes V_F for each blade.\n\n";
+    }
+    return t;
+}
 
 struct RunOptions {
     std::string file, out;
@@ -703,14 +756,19 @@ void runStudy(const RunOptions& o) {
         else
             r << fmt::format("* **TM rigid vs HR.** HR: {}, TM rigid: {}.\n", fmtVU(hr->v_f), fmtVU(rig->v_f));
     }
-    // elastic trend over k_scale (cases with m_scale 1 and modal blades)
+    // elastic trend over k_scale (cases with m_scale 1 and modal blades, the strip model of the rigid reference)
+    const bool base_lag = [&] {
+        for (const auto& c : st.cases)
+            if (c.name == "tm_rigid") return c.config.set.sim.unsteady_lift;
+        return st.cases.empty() ? false : st.cases.front().config.set.sim.unsteady_lift;
+    }();
     std::vector<std::pair<double, const Analysis*>> trend;
     std::map<std::pair<double, double>, const Analysis*> km;
     for (const auto& c : st.cases) {
         const Analysis* a = find(c.name);
         // one analysis per blade variant of the study's trim: no shared TM sets (masks, slipstream), no other trims
         if (!a || c.config.set.sim.blades != sim::BladeModel::Modal || !c.tm_of.empty() || c.slipstream ||
-            c.config.trim != configs.front().trim)
+            c.config.trim != configs.front().trim || c.config.set.sim.unsteady_lift != base_lag)
             continue;
         km[{c.config.prop.blade.k_scale, c.config.prop.blade.m_scale}] = a;
         if (c.config.prop.blade.m_scale == 1.0 && c.config.prop.aero.cd_min == prop.aero.cd_min) trend.push_back({c.config.prop.blade.k_scale, a});
@@ -774,19 +832,34 @@ void runStudy(const RunOptions& o) {
                                          "ignores it.\n",
                                          c.label, c.config.prop.aero.cd_min, fmtVU(x->v_f), prop.aero.cd_min, fmtVU(y->v_f));
                 }
-    for (const auto& c : st.cases)
-        if (c.config.set.sim.unsteady_lift)
-            for (const auto& b : st.cases)
-                if (!b.config.set.sim.unsteady_lift && b.config.set.sim.blades == c.config.set.sim.blades && b.config.trim == c.config.trim &&
-                    b.config.prop.aero.cd_min == c.config.prop.aero.cd_min && b.config.prop.blade.k_scale == c.config.prop.blade.k_scale &&
-                    b.config.prop.blade.m_scale == c.config.prop.blade.m_scale) {
-                    const Analysis *x = find(c.name), *y = find(b.name);
-                    if (x && y)
-                        r << fmt::format("* **Lift deficiency.** {} (Jones-Wagner lift lag per strip): {}; quasi-steady strips: {} "
-                                         "(the structure file's HR propeller takes its lag from its key lift_lag, README "
-                                         "\"Houbolt-Reed\").\n",
-                                         c.label, fmtVU(x->v_f), fmtVU(y->v_f));
-                }
+    // quasi-steady vs Jones-Wagner strips: the pairs of cases that differ only in the strip model
+    std::string lag_section;
+    {
+        std::vector<std::pair<const StudyCase*, const StudyCase*>> pairs;  // (quasi-steady, Wagner)
+        for (const auto& c : st.cases)
+            if (c.config.set.sim.unsteady_lift && find(c.name))
+                for (const auto& b : st.cases)
+                    if (!b.config.set.sim.unsteady_lift && find(b.name) && b.config.set.sim.blades == c.config.set.sim.blades &&
+                        b.config.trim == c.config.trim && b.config.prop.aero.cd_min == c.config.prop.aero.cd_min &&
+                        b.config.prop.blade.k_scale == c.config.prop.blade.k_scale &&
+                        b.config.prop.blade.m_scale == c.config.prop.blade.m_scale && b.mask == c.mask &&
+                        b.slipstream == c.slipstream && b.tm_of.empty() && c.tm_of.empty()) {
+                        pairs.push_back({&b, &c});
+                        break;
+                    }
+        if (!pairs.empty()) lag_section = liftLagSection(pairs, find, speeds.back());
+        if (pairs.size() == 1)
+            r << fmt::format("* **Lift deficiency.** {} (Jones-Wagner lift lag per strip): {}; quasi-steady strips ({}): {} "
+                             "(the structure file's HR propeller takes its lag from its key lift_lag, README "
+                             "\"Houbolt-Reed\").\n",
+                             pairs[0].second->label, fmtVU(find(pairs[0].second->name)->v_f), pairs[0].first->label,
+                             fmtVU(find(pairs[0].first->name)->v_f));
+        else if (pairs.size() > 1)
+            r << fmt::format("* **Lift deficiency.** {} blade variants with quasi-steady and with Jones-Wagner strips: the table "
+                             "\"Strip aerodynamics\" below (the structure file's HR propeller takes its lag from its key "
+                             "lift_lag, README \"Houbolt-Reed\").\n",
+                             pairs.size());
+    }
     {  // the same blade variant at other trims (own TM sets, same mask, no slipstream factor): what the thrust changes
         std::map<std::tuple<int, double, double, double, bool, std::string>, std::vector<const StudyCase*>> byBlade;
         for (const auto& c : st.cases) {
@@ -868,7 +941,8 @@ void runStudy(const RunOptions& o) {
                                : ".\n");
         }
     }
-    r << "\n## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
+    r << "\n" << lag_section;
+    r << "## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
     for (const auto& q : quality) {
         auto f = [&](const char* k) { return q[k].is_null() ? std::string("-") : fmt::format("{:.2e}", q[k].get<double>()); };
         r << fmt::format("| {} | {} / {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["computed"].get<std::size_t>(),
@@ -878,12 +952,12 @@ void runStudy(const RunOptions& o) {
          "relative to its peak; low-frequency error: zero-frequency bin against the quasi-static tilt stiffness (rigid blades).\n\n";
     {  // blade-alone instability: a finding of its own, not whirl
         r << "## Blade-alone stability\n\nThe isolated blade (hub held, quasi-steady strips) linearised at each trim, from the "
-             "modal blade's own eigenvalues (README \"Blade-alone stability\"): a positive real part is an instability of the "
+             "modal or chain blade's own eigenvalues (README \"Blade-alone stability\"): a positive real part is an instability of the "
              "blade itself, independent of whirl; the TM of such a point is not the transfer function of a stable system and its "
              "pulse response does not decay.\n\n| TM set | speeds with the blade alone unstable |\n|---|---|\n";
         for (const auto& q : quality) {
             std::string s;
-            if (!q["blade_alone_computed"].get<bool>()) s = "not computed (rigid or chain blades, or a TM file without it)";
+            if (!q["blade_alone_computed"].get<bool>()) s = "not computed (rigid blades, or a TM file without it)";
             else if (q["blade_alone_unstable"].empty()) s = "none (stable at every trim)";
             else
                 for (const auto& u : q["blade_alone_unstable"])

@@ -29,7 +29,14 @@ cases:
   - {name: tm_k1_m05, label: "TM k 1 / m 0.5", blades: modal, k_scale: 1, m_scale: 0.5}
   - {name: tm_k2_m2, label: "TM k 2 / m 2", blades: modal, k_scale: 2, m_scale: 2}
   - {name: tm_rigid_cd0015, label: "TM rigid, C_D,min 0.015", blades: rigid, cd_min: 0.015}
-  - {name: tm_rigid_wagner, label: "TM rigid, Wagner lift lag", blades: rigid, unsteady_lift: true}
+  # the same blades with Jones-Wagner lift lag per strip: the thesis' Simpack strips are "unsteady strip theory"
+  # (thesis §3.1.1) without the model named; the report's table "Strip aerodynamics" says which comes nearer
+  - {name: tm_rigid_wagner, label: "TM rigid, Wagner lift lag", blades: rigid, unsteady_lift: true, thesis: 146.79}
+  - {name: tm_k10_wagner, label: "TM k 10, Wagner lift lag", blades: modal, k_scale: 10, unsteady_lift: true, thesis: 167.66}
+  - {name: tm_k2_wagner, label: "TM k 2, Wagner lift lag", blades: modal, k_scale: 2, unsteady_lift: true, thesis_stable: true}
+  - {name: tm_k1_wagner, label: "TM k 1, Wagner lift lag", blades: modal, k_scale: 1, unsteady_lift: true, thesis_stable: true}
+  - {name: tm_k05_wagner, label: "TM k 0.5, Wagner lift lag", blades: modal, k_scale: 0.5, unsteady_lift: true, thesis: 192.71}
+  - {name: tm_k025_wagner, label: "TM k 0.25, Wagner lift lag", blades: modal, k_scale: 0.25, unsteady_lift: true, thesis: 70.88}
 # steady_loads: the generalised force of the trim's steady shaft torque on the pylon's gimbal axes, which
 # the hub-fixed TM loads leave out (docs/steady-loads.md; zero at windmilling); none = the thesis' method
 flutter: {method: g, hr: true, thesis_hr: 138.22, v_min: 28.4, v_max: 198.8, n_speeds: 121, steady_loads: gimbal_pitch_yaw}

@@ -25,6 +25,7 @@
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/chain_blade.hpp"
 #include "whirl/sim/propeller_sim.hpp"
+#include "whirl/sim/trim.hpp"
 
 using namespace whirl;
 using namespace whirl::sim;
@@ -324,4 +325,63 @@ TEST(ChainBlade, StiffChainGivesRigidThrust) {
         EXPECT_NEAR(c.torque, r.torque, 1e-3 * std::abs(r.torque)) << pitch;
         EXPECT_LT(std::abs(c.tip[0]), 1e-4);
     }
+}
+
+// (B1) The isolated chain blade at its steady state (SteadyState::blade_state_matrix, README "Blade-alone
+// stability"): in vacuum its eigenvalues are the spinning chain's modes, so the first flap root has the FE's
+// rotating first flap frequency (the chain converged to ~0.1 % at N = 12, test (1)) and the damping ratio the
+// chain's modal damping gives every vacuum mode (prepareChainDamping: the blade's damping_ratio).
+TEST(ChainBlade, BladeAloneStateMatrixInVacuumHasTheFeFlapFrequencyAndTheModalDamping) {
+    const PropellerDefinition& p = reference();
+    SimSettings set;
+    set.blades = BladeModel::Chain;
+    set.n_segments = 12;
+    set.rho = 0.0;
+    set.pitch_075 = kPitch;
+    const TrimPoint tp = steadyAtPitch(p, set, kV, kPitch);
+    const int n2 = 2 * 3 * 12;
+    ASSERT_EQ(tp.steady.blade_state_matrix.size(), std::size_t(n2 * n2));
+    Eigen::MatrixXd A(n2, n2);
+    for (int i = 0; i < n2; ++i)
+        for (int j = 0; j < n2; ++j) A(i, j) = tp.steady.blade_state_matrix[i * n2 + j];
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+    const double f_fe = firstFlapHz(p, kPitch);
+    std::complex<double> best(0, 0);
+    for (int i = 0; i < ev.size(); ++i)
+        if (ev(i).imag() > 0 && std::abs(ev(i).imag() / (2 * kPi) - f_fe) < std::abs(best.imag() / (2 * kPi) - f_fe)) best = ev(i);
+    const double f = std::abs(best) / (2 * kPi), zeta = -best.real() / std::abs(best);
+    std::printf("chain blade alone in vacuum: first flap %.4f Hz (FE %.4f Hz), zeta %.5f (modal damping %.5f)\n", f, f_fe, zeta,
+                p.blade.damping_ratio);
+    EXPECT_NEAR(f / f_fe, 1.0, 0.005);
+    EXPECT_NEAR(zeta, p.blade.damping_ratio, 0.05 * p.blade.damping_ratio);
+    EXPECT_TRUE(tp.blade.computed);
+    EXPECT_TRUE(tp.blade.stable) << tp.blade.kind << " " << tp.blade.max_real_1_s;
+    EXPECT_LT(tp.blade.max_real_1_s, 0.0);
+}
+
+// (B2) The quarter-stiffness blade (k_scale 0.25) flutters on its own at the windmilling trim in air, as the modal
+// blade with torsion (six modes) does: the chain has torsion by construction. Two independent blade models (the
+// rotating FE's modes vs rigid segments on joints in Simbody) must agree on the instability and its frequency;
+// the nominal chain blade is stable there.
+TEST(ChainBlade, SoftChainBladeFluttersOnItsOwnAsTheModalBladeWithTorsion) {
+    PropellerDefinition soft = reference();
+    soft.blade.k_scale = 0.25;
+    SimSettings chain;
+    chain.blades = BladeModel::Chain;
+    chain.n_segments = 12;
+    chain.rho = soft.operating.rho;
+    SimSettings modal = chain;
+    modal.blades = BladeModel::Modal;
+    modal.n_modes = 6;
+    const TrimPoint c = trimPropeller(soft, chain, TrimLaw::Windmill, soft.operating, 80.0);
+    const TrimPoint m = trimPropeller(soft, modal, TrimLaw::Windmill, soft.operating, 80.0);
+    std::printf("k_scale 0.25 at 80 m/s, blade alone: chain %s %.2f Hz (%.4g 1/s), modal 6 modes %s %.2f Hz (%.4g 1/s)\n",
+                c.blade.kind.c_str(), c.blade.freq_hz, c.blade.max_real_1_s, m.blade.kind.c_str(), m.blade.freq_hz,
+                m.blade.max_real_1_s);
+    ASSERT_TRUE(c.blade.computed);
+    EXPECT_EQ(c.blade.kind, "flutter");
+    EXPECT_EQ(m.blade.kind, "flutter");
+    EXPECT_NEAR(c.blade.freq_hz / m.blade.freq_hz, 1.0, 0.05);
+    const TrimPoint nominal = trimPropeller(reference(), chain, TrimLaw::Windmill, reference().operating, 80.0);
+    EXPECT_TRUE(nominal.blade.stable) << nominal.blade.kind << " " << nominal.blade.max_real_1_s;
 }

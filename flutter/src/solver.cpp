@@ -626,7 +626,7 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
         if (opt.progress) opt.progress(i + 2, speeds.size());
     }
 
-    res.flutter_points = findFlutterPoints(res, opt);
+    if (opt.find_flutter_points) res.flutter_points = findFlutterPoints(res, opt);
     for (auto& fp : res.flutter_points) {
         if (fp.below_range) {
             tr.warnMessage(fmt::format("flutter ({}): mode {} is already unstable at the first speed V = {:.6g} m/s{}: "

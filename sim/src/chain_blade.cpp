@@ -269,6 +269,44 @@ void ChainBlade::linearise(const MultibodySystem& system, State& s, std::vector<
     setJointAngles(s, q0);
 }
 
+std::vector<double> ChainBlade::stateMatrix(const MultibodySystem& system, State& s) const {
+    const int n = nq(), n2 = 2 * n;
+    const std::vector<double> q0 = jointAngles(s);
+    // q' and u' of the joints at angles q and speeds u (u: one component j set to du, the others zero)
+    auto derivatives = [&](const std::vector<double>& q, int j, double du, std::vector<double>& qd, std::vector<double>& ud) {
+        setJointAngles(s, q);
+        if (j >= 0) joints_[j / 3].setOneU(s, MobilizerUIndex(j % 3), du);
+        system.prescribe(s);
+        system.realize(s, Stage::Acceleration);
+        qd.resize(n);
+        for (std::size_t i = 0; i < joints_.size(); ++i)
+            for (int a = 0; a < 3; ++a) qd[3 * i + a] = joints_[i].getOneQDot(s, MobilizerQIndex(a));
+        ud = jointAccelerations(s);
+    };
+    std::vector<double> A(static_cast<std::size_t>(n2) * n2, 0.0);
+    const double h = 1e-6;
+    std::vector<double> qp, up, qm, um;
+    for (int j = 0; j < n2; ++j) {
+        if (j < n) {  // d/dq at zero speeds: q' = N(q) u stays 0
+            std::vector<double> q = q0;
+            q[j] = q0[j] + h;
+            derivatives(q, -1, 0, qp, up);
+            q[j] = q0[j] - h;
+            derivatives(q, -1, 0, qm, um);
+        } else {
+            derivatives(q0, j - n, h, qp, up);
+            derivatives(q0, j - n, -h, qm, um);
+        }
+        for (int i = 0; i < n; ++i) {
+            A[static_cast<std::size_t>(i) * n2 + j] = (qp[i] - qm[i]) / (2 * h);
+            A[static_cast<std::size_t>(n + i) * n2 + j] = (up[i] - um[i]) / (2 * h);
+        }
+    }
+    std::vector<double> qd, ud;
+    derivatives(q0, -1, 0, qd, ud);  // leave the reference realized in s
+    return A;
+}
+
 void prepareChainDamping(ChainBladeData& d, const AeroDefinition& aero, double omega, double zeta) {
     d.damping.clear();
     MultibodySystem system;

@@ -45,6 +45,12 @@ public:
     // Linearised mass and stiffness matrices (3N x 3N, row-major) about the state's joint angles, zero speeds.
     void linearise(const SimTK::MultibodySystem& system, SimTK::State& s, std::vector<double>& M,
                    std::vector<double>& K) const;
+    // State matrix A (2n x 2n, row-major, n = nq()) of the chain linearised about the state's joint angles at
+    // zero joint speeds, x = (q, u): x' = A x with the carrier's motion as the state says (hub held: the blade
+    // alone). Central differences of the joint q' and u' (Gimbal u = q', taken from Simbody, not assumed); every
+    // force of the system enters (strips, joint stiffness and damping, centrifugal and Coriolis). Leaves `s` at
+    // the reference joint angles, realized to Acceleration.
+    std::vector<double> stateMatrix(const SimTK::MultibodySystem& system, SimTK::State& s) const;
 
 private:
     ChainBladeData d_;

@@ -311,6 +311,8 @@ SteadyState PropellerSimulation::solveSteady() {
         m.eta_ss = nr.x;
         out.iterations = nr.iterations;
         out.residual = nr.residual;
+        // the isolated chain blade's state matrix at its equilibrium (see SteadyState)
+        out.blade_state_matrix = bs.prop->chain.front()->stateMatrix(bs.system, s);
     } else if (!momentum) {
         if (n > 0) solveEta(std::vector<double>(n, 0.0));
     } else {

@@ -461,6 +461,49 @@ TEST(Run, SharedTmSetMasksAndPerModeTable) {
 // TM, whose whirl modes are HR's at V_D (MACX); the slipstream factor w_kk > 1 on the wing behind the propellers
 // enters only the analysis that asks for it and moves the flutter speed by a little (w_kk = 1.056 on about a
 // third of the span).
+// Two TM sets of the same rigid blades, quasi-steady and with the Jones-Wagner lift lag per strip: the report's
+// table "Strip aerodynamics" shows both flutter speeds of summary.json, their ratio, the thesis value and which is
+// nearer it (log distance); the lag raises the rigid-blade flutter speed (README "The multibody propeller").
+TEST(Run, LiftLagPairsStandBesideTheThesis) {
+    TempDir tmp;
+    std::string study = readFile(kSource + "/models/study-2dof.yaml");
+    study = study.substr(0, study.find("cases:")) +
+            "cases:\n  - {name: tm_rigid, label: \"TM rigid\", blades: rigid, thesis: 146.79, quick: true}\n"
+            "  - {name: tm_rigid_wagner, label: \"TM rigid, Wagner\", blades: rigid, unsteady_lift: true, thesis: 146.79, quick: true}\n"
+            "flutter: {method: g, hr: false, v_min: 28.4, v_max: 198.8, n_speeds: 121}\n"
+            "quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61}\n";
+    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
+    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+    const fs::path out = tmp.path() / "run";
+    const Result r = runQuickStudy(tmp.path(), study, out);
+    ASSERT_EQ(r.code, 0) << r;
+    const json s = json::parse(r.out);
+    ASSERT_TRUE(s["flutter_speeds"]["tm_rigid"].is_number()) << s["flutter_speeds"];
+    ASSERT_TRUE(s["flutter_speeds"]["tm_rigid_wagner"].is_number()) << s["flutter_speeds"];
+    const double q = s["flutter_speeds"]["tm_rigid"].get<double>(), w = s["flutter_speeds"]["tm_rigid_wagner"].get<double>();
+    EXPECT_GT(w, 1.1 * q) << "the lift lag raises the rigid-blade flutter speed";
+    const std::string report = readFile(out / "report.md");
+    const std::size_t p0 = report.find("## Strip aerodynamics: quasi-steady vs Jones-Wagner lift lag");
+    ASSERT_NE(p0, std::string::npos) << report;
+    const std::size_t p1 = report.find("| TM rigid |", p0);
+    ASSERT_NE(p1, std::string::npos) << report.substr(p0, 1500);
+    const std::string row = report.substr(p1, report.find('\n', p1) - p1);
+    const double th = 146.79;
+    const std::string nearer = std::abs(std::log(q / th)) < std::abs(std::log(w / th)) ? "quasi-steady" : "Wagner lag";
+    EXPECT_EQ(row, fmt::format("| TM rigid | {:.2f} | {:.2f} | {:.3f} | 146.79 | {} |", q, w, w / q, nearer));
+    if ((th - q) * (th - w) < 0)
+        EXPECT_NE(report.find(fmt::format("TM rigid ({:.0f} % of the way from the quasi-steady to the Wagner-lag V_F)",
+                                          100 * (th - q) / (w - q)),
+                              p0),
+                  std::string::npos)
+            << report.substr(p0, 2000);
+    EXPECT_NE(report.find("Nearer the thesis: the " + std::string(nearer == "quasi-steady" ? "quasi-steady strips in 1 of 1 rows"
+                                                                                            : "quasi-steady strips in 0 of 1 rows"),
+                          p0),
+              std::string::npos)
+        << report.substr(p0, 2000);
+}
+
 TEST(Run, TunedWfAircraftQuickStudy) {
     TempDir tmp;
     std::string study = readFile(kSource + "/models/aircraft/study-tuned-wf.yaml");

@@ -185,6 +185,17 @@ TEST(SolverTrust, UnstableAtFirstSpeedIsReported) {
         EXPECT_EQ(f.mode, f0.mode);
         EXPECT_DOUBLE_EQ(f.V, f0.V + 5.0);
         EXPECT_FALSE(r.warning_messages.empty());
+        // the modes at one airspeed (MACX): the same roots, no flutter-point search, no warning
+        SolverOptions one = o;
+        one.find_flutter_points = false;
+        const FlutterResult a = solveFlutter(m, {f0.V + 5.0}, one);
+        const FlutterResult b = solveFlutter(m, {f0.V + 5.0}, o);
+        EXPECT_TRUE(a.flutter_points.empty());
+        EXPECT_TRUE(a.warning_messages.empty()) << a.warning_messages.front();
+        EXPECT_FALSE(b.flutter_points.empty());
+        ASSERT_EQ(a.modes.size(), b.modes.size());
+        for (std::size_t j = 0; j < a.modes.size(); ++j)
+            EXPECT_EQ(a.modes[j].points.front().sigma, b.modes[j].points.front().sigma) << "mode " << j + 1;
     }
 }
 

@@ -41,6 +41,9 @@ struct SolverOptions {
     // structural frequency) counts as neutral, i.e. not unstable: a conservative system (g = 0 up to round-off,
     // e.g. the gyroscopic pylon in vacuum at V = 0) neither starts nor ends an instability.
     double neutral_g = 1e-7;
+    // false: only the roots (eigenvalues, shapes) at the speeds, no flutter-point search and hence no "unstable at
+    // the first speed" warning, e.g. for the modes at one airspeed (MACX); convergence warnings stay
+    bool find_flutter_points = true;
     int threads = 0;  // threads for the per-mode iterations (0: all cores); results do not depend on it
     // called from the calling thread after each speed: (speeds done, total)
     std::function<void(std::size_t, std::size_t)> progress;

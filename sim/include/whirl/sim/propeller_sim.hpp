@@ -134,9 +134,10 @@ struct SteadyState {
     double mean_induced_velocity = 0;
     double mean_axial_induction = 0;
     int inflow_iterations = 0;      // Inflow::Momentum: outer (inflow / modal equilibrium) iterations
-    // Modal blades (n > 0): the isolated blade linearised at this steady state, x' = A x with x = (eta, eta'),
-    // hub held, quasi-steady strips, the inflow frozen; A is 2n x 2n row-major, by central differences of the
-    // modal accelerations (bladeAloneStability, trim.hpp, reads it). Empty for rigid and chain blades.
+    // The isolated blade linearised at this steady state, x' = A x, hub held, quasi-steady strips, the inflow
+    // frozen; A is 2n x 2n row-major, by central differences (bladeAloneStability, trim.hpp, reads it). Modal
+    // blades (n > 0): x = (eta, eta'), of the modal accelerations; chain blades: x = (joint angles, joint speeds),
+    // of the Simbody chain's joint derivatives. Empty for rigid blades.
     std::vector<double> blade_state_matrix;
 };
 

@@ -18,12 +18,12 @@ TrimLaw parseTrimLaw(const std::string& s);  // "windmill" | "power" | "tq"; thr
 const char* toString(TrimLaw t);
 
 
-// Stability of the isolated blade at a steady state (modal blades; from SteadyState::blade_state_matrix):
+// Stability of the isolated blade at a steady state (modal and chain blades; from SteadyState::blade_state_matrix):
 // the eigenvalue with the largest real part of the hub-held blade with quasi-steady strips. A positive real
 // part is an instability of the blade alone, independent of any whirl: "flutter" (complex pair) or
 // "divergence" (real root).
 struct BladeStability {
-    bool computed = false;     // false: rigid or chain blades (no modal state matrix)
+    bool computed = false;     // false: rigid blades (no state matrix)
     bool stable = true;
     std::string kind;          // "stable" | "flutter" | "divergence" | "not computed"
     double max_real_1_s = 0;   // 1/s, largest real part
