@@ -11,10 +11,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # Debian's Simbody 3.7 is built WITHOUT NDEBUG and the layout of one of its internal cache
-# classes depends on it: code compiled with -DNDEBUG segfaults in realizeTopology (SPEC §9).
-# So no build type of this project defines NDEBUG.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG, see SPEC §9)" FORCE)
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "RelWithDebInfo flags (no NDEBUG)" FORCE)
+# classes depends on it: code compiled with -DNDEBUG segfaults in realizeTopology.
+# So no build type of this project defines NDEBUG, unless WHIRL_SIMBODY_NDEBUG says that the Simbody found
+# (Simbody_DIR) was itself built with NDEBUG: scripts/build_simbody_ndebug.sh (README "Performance"; optional,
+# off by default; CI uses Debian's binary package).
+option(WHIRL_SIMBODY_NDEBUG "The Simbody in Simbody_DIR was built with NDEBUG: build Whirl with NDEBUG too" OFF)
+if(WHIRL_SIMBODY_NDEBUG)
+  set(_whirl_ndebug " -DNDEBUG")
+else()
+  set(_whirl_ndebug "")
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2${_whirl_ndebug}" CACHE STRING "Release flags (NDEBUG only with WHIRL_SIMBODY_NDEBUG)" FORCE)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g${_whirl_ndebug}" CACHE STRING "RelWithDebInfo flags (NDEBUG only with WHIRL_SIMBODY_NDEBUG)" FORCE)
 
 option(WHIRL_BUILD_TESTS "Build the test suite" ON)
 option(WHIRL_BUILD_BENCH "Build the benchmarks" ON)
