@@ -394,10 +394,15 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
                        {"v_m_s", fp.V}, {"f_hz", fp.f_hz}, {"omega_rad_s", fp.omega}, {"onset", fp.onset}, {"kind", pointKind(fp)},
                        {"below_range", fp.below_range}, {"divergence", fp.divergence}, {"converged", fp.converged},
                        {"whirl_per_propeller", wj}});
+        ordered_json sj = ordered_json::array();  // modal coordinates of the model's modes, in its order
+        for (Eigen::Index i = 0; i < fp.shape.size(); ++i) sj.push_back({fp.shape(i).real(), fp.shape(i).imag()});
+        fps.back()["shape"] = sj;
     }
     ordered_json out = inputsJson(m, method, m.rho);
     out["units"] = {{"v", "m/s"}, {"g", "- (2 sigma / omega; null for a non-oscillatory root)"}, {"f", "Hz"}, {"sigma", "1/s"},
-                    {"omega", "rad/s"}, {"k", "- (omega b / V)"}};
+                    {"omega", "rad/s"}, {"k", "- (omega b / V)"},
+                    {"shape", "- (flutter_points[].shape: eigenvector q over the model's modes in file order, [re, im] per "
+                              "mode, unit 2-norm, largest component real; physical motion = Phi q)"}};
     out["speeds_m_s"] = speeds;
     out["flutter_points"] = fps;
     out["modes"] = modes;

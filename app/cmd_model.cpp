@@ -290,9 +290,10 @@ void runAirframeModes(const std::string& file, const std::optional<int>& n_modes
         od->commit();
         const auto final = [&](const std::string& p) { return (std::filesystem::path(outdir) / std::filesystem::path(p).filename()).string(); };
         out["exported"] = {{"modal_yaml", final(f.modal_yaml)}, {"op4", final(f.op4)}, {"punch", final(f.punch)}, {"bdf", final(f.bdf)},
-                           {"nastran_yaml", final(f.nastran_yaml)},
+                           {"nastran_yaml", final(f.nastran_yaml)}, {"geometry", final(f.geometry)},
                            {"nastran_units", a.af.units}};
-        spdlog::info("exported the modal model to {} (modal.yaml: SI; model.op4, modes.pch, grids.bdf, modal-nastran.yaml: {})",
+        spdlog::info("exported the modal model to {} (modal.yaml, airframe_geometry.json: SI; model.op4, modes.pch, grids.bdf, "
+                     "modal-nastran.yaml: {})",
                      outdir, a.af.units);
     }
     if (json) {
@@ -403,7 +404,8 @@ void registerModelCommands(CLI::App& app) {
         auto* po = c->add_option("--pitch", *pitch, "Blade angle at 0.75 R (deg); default: the propeller's nominal_pitch_075");
         c->add_option("--out", *out, "Airframe only: export the modal model into this folder: modal.yaml (inline, SI) for `whirl "
                                      "flutter`; model.op4, modes.pch, grids.bdf (NASTRAN, the file's units) and modal-nastran.yaml "
-                                     "reading them");
+                                     "reading them; airframe_geometry.json (nodes, elements, mode translations, SI) for "
+                                     "scripts/plot_modeshape.py");
         c->add_flag("--json", *json, "JSON summary on stdout");
         c->callback([=] {
             if (airframe::isAirframeFile(*file)) {

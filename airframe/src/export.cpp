@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "whirl/error.hpp"
@@ -172,6 +173,61 @@ std::string formatNastranModalModelYaml(const AirframeFile& af, const ModalResul
     return o.str();
 }
 
+std::string formatGeometryJson(const AirframeFile& af, const ModalResult& r, const std::vector<ModeInfo>& info) {
+    using nlohmann::ordered_json;
+    const Model& m = af.model;
+    const int n_all = static_cast<int>(r.frequency_hz.size());
+    const int k0 = r.rigidModeCount();
+    ordered_json j;
+    j["kind"] = "whirl airframe geometry";
+    j["whirl_version"] = version();
+    j["source"] = af.file;
+    j["source_hash"] = af.hash;
+    j["name"] = af.name;
+    j["file_units"] = af.units;
+    j["units"] = {{"x_m", "m"}, {"translations_m", "m per unit modal coordinate (mass-normalised modes, SI)"},
+                  {"frequency_hz", "Hz"}};
+    j["frame"] = "basic frame of the airframe file (right-handed; models/aircraft: x aft, y right, z up)";
+    j["mode_numbering"] = fmt::format(
+        "mode: the airframe's mode number (whirl modes, 1-{}); model_mode: its place among the modes of the exported modal "
+        "models (modal.yaml, modal-nastran.yaml: modes {}-{}), which is the `mode` of whirl flutter's output; null for the {} "
+        "rigid-body modes, which are not exported",
+        n_all, k0 + 1, n_all, k0);
+    std::map<int, Vec3> x_of;
+    for (const Node& nd : m.nodes) x_of[nd.id] = nd.x_m;
+    ordered_json nodes = ordered_json::array();  // in the order of the shapes' rows
+    for (int id : r.node_ids) {
+        const Vec3& x = x_of.at(id);
+        nodes.push_back({{"id", id}, {"x_m", {x[0], x[1], x[2]}}});
+    }
+    j["nodes"] = nodes;
+    ordered_json el = ordered_json::array();
+    for (const Beam& b : m.beams) el.push_back({{"kind", "beam"}, {"id", b.id}, {"nodes", {b.node_a, b.node_b}}, {"group", b.group}});
+    for (const Spring& s : m.springs)
+        if (s.node_a != 0 && s.node_b != 0 && s.node_a != s.node_b)
+            el.push_back({{"kind", "spring"}, {"id", s.id}, {"nodes", {s.node_a, s.node_b}}, {"group", s.group}});
+    for (const RigidLink& l : m.links)
+        for (int d : l.dependent) el.push_back({{"kind", "rigid_link"}, {"id", l.id}, {"nodes", {l.independent, d}}, {"group", ""}});
+    j["elements"] = el;
+    ordered_json props = ordered_json::array();
+    for (const PropellerNode& p : af.propellers) props.push_back({{"name", p.name}, {"node", p.node}});
+    j["propellers"] = props;
+    j["n_rigid"] = k0;
+    ordered_json modes = ordered_json::array();
+    for (int k = 0; k < n_all; ++k) {
+        ordered_json t = ordered_json::array();
+        for (std::size_t i = 0; i < r.node_ids.size(); ++i) {
+            const Eigen::Index row = 6 * static_cast<Eigen::Index>(i);
+            t.push_back({r.shapes(row, k), r.shapes(row + 1, k), r.shapes(row + 2, k)});
+        }
+        modes.push_back({{"mode", k + 1}, {"model_mode", k < k0 ? ordered_json(nullptr) : ordered_json(k - k0 + 1)},
+                         {"frequency_hz", r.frequency_hz(k)}, {"kind", k < static_cast<int>(info.size()) ? info[k].kind : std::string()},
+                         {"translations_m", t}});
+    }
+    j["modes"] = modes;
+    return j.dump() + "\n";
+}
+
 ExportedFiles exportModalModel(const AirframeFile& af, const ModalResult& r, const std::vector<ModeInfo>& info,
                                const std::string& dir, const std::string& final_dir_in) {
     const std::string final_dir = final_dir_in.empty() ? dir : final_dir_in;
@@ -182,6 +238,7 @@ ExportedFiles exportModalModel(const AirframeFile& af, const ModalResult& r, con
     out.punch = (d / kExportPunchFile).string();
     out.bdf = (d / kExportBdfFile).string();
     out.nastran_yaml = (d / kExportNastranModalFile).string();
+    out.geometry = (d / kExportGeometryFile).string();
     const int n = static_cast<int>(r.frequency_hz.size());
 
     // factors SI -> the file's unit system
@@ -190,6 +247,7 @@ ExportedFiles exportModalModel(const AirframeFile& af, const ModalResult& r, con
 
     writeFileAtomic(out.modal_yaml, formatModalModelYaml(af, r, info, final_dir));
     writeFileAtomic(out.nastran_yaml, formatNastranModalModelYaml(af, r, final_dir));
+    writeFileAtomic(out.geometry, formatGeometryJson(af, r, info));
 
     {
         nastran::Op4Matrix mhh, khh;

@@ -10,7 +10,7 @@ target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_flutter fmt::fmt
 
 # `whirl modes` / `whirl describe` on models/aircraft/ and `whirl flutter` on the tuned configurations (the real binary)
 add_executable(test_airframe_cli test_airframe_cli.cpp test_tuned_aircraft.cpp)
-target_link_libraries(test_airframe_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(test_airframe_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp Eigen3::Eigen)
 target_compile_definitions(test_airframe_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_airframe_cli whirl)
 gtest_discover_tests(test_airframe_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)

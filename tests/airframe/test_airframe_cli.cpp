@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "../cli/cli_run.hpp"
 
@@ -94,6 +97,74 @@ TEST(AirframeCli, OutExportsTheModalModelFiles) {
         const auto fj = nlohmann::json::parse(fl.out);
         EXPECT_EQ(fj["n_modes"], 14) << f;
         EXPECT_EQ(fj["propellers"].size(), 2u) << f;
+    }
+}
+
+// airframe_geometry.json of the export against two other outputs: the node and element counts of `whirl describe`,
+// the hub modes that modal.yaml gives the flutter solver (same modes, same numbering: model_mode j is column j),
+// and mechanics: each rigid-body mode is a rigid motion t + theta x r of the nodes, no elastic mode is one.
+TEST(AirframeCli, GeometryFileMatchesTheModalModelAndRigidModesAreRigidMotions) {
+    TempDir tmp;
+    const fs::path out = tmp.path() / "export";
+    const auto r = runWhirl({"modes", kAircraft, "--out", out.string(), "--modes", "20", "--json"}, tmp.path());
+    ASSERT_EQ(r.code, 0) << r;
+    ASSERT_EQ(nlohmann::json::parse(r.out)["exported"]["geometry"], (out / "airframe_geometry.json").string());
+    const auto g = nlohmann::json::parse(readFile(out / "airframe_geometry.json"));
+    const auto d = runWhirl({"describe", kAircraft, "--json"}, tmp.path());
+    ASSERT_EQ(d.code, 0) << d;
+    const auto dj = nlohmann::json::parse(d.out);
+    ASSERT_EQ(g["nodes"].size(), dj["counts"]["nodes"].get<std::size_t>());
+    std::size_t beams = 0;
+    std::set<int> node_ids;
+    for (const auto& n : g["nodes"]) node_ids.insert(n["id"].get<int>());
+    for (const auto& e : g["elements"]) {
+        beams += e["kind"] == "beam";
+        for (int k = 0; k < 2; ++k) EXPECT_TRUE(node_ids.count(e["nodes"][k].get<int>())) << e;
+    }
+    EXPECT_EQ(beams, dj["counts"]["beams"].get<std::size_t>());
+    EXPECT_EQ(g["units"]["x_m"], "m");
+    ASSERT_EQ(g["modes"].size(), 20u);
+    ASSERT_EQ(g["n_rigid"], 6);
+    // the hub modes of modal.yaml (rows x, y, z of the basic axes; column j = model_mode j + 1)
+    const YAML::Node y = YAML::LoadFile((out / "modal.yaml").string());
+    ASSERT_EQ(y["propellers"].size(), g["propellers"].size());
+    std::map<int, std::size_t> row;
+    for (std::size_t i = 0; i < g["nodes"].size(); ++i) row[g["nodes"][i]["id"].get<int>()] = i;
+    for (std::size_t p = 0; p < g["propellers"].size(); ++p) {
+        const int node = g["propellers"][p]["node"].get<int>();
+        ASSERT_EQ(y["propellers"][p]["name"].as<std::string>(), g["propellers"][p]["name"].get<std::string>());
+        const YAML::Node hub = y["propellers"][p]["hub_modes"];
+        int compared = 0;
+        for (const auto& m : g["modes"]) {
+            if (m["model_mode"].is_null()) continue;
+            const int j = m["model_mode"].get<int>();
+            EXPECT_EQ(m["mode"].get<int>(), j + 6);
+            for (int c = 0; c < 3; ++c) {
+                const double a = m["translations_m"][row.at(node)][c].get<double>();
+                const double b = hub[c][j - 1].as<double>();
+                EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "propeller " << p << " mode " << j << " component " << c;
+            }
+            ++compared;
+        }
+        EXPECT_EQ(compared, 14);
+    }
+    // rigid fit u_i = t + theta x r_i by least squares over all nodes: residual ~0 for modes 1-6 only
+    const Eigen::Index n = static_cast<Eigen::Index>(g["nodes"].size());
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 6);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const auto& x = g["nodes"][static_cast<std::size_t>(i)]["x_m"];
+        const Eigen::Vector3d ri(x[0].get<double>(), x[1].get<double>(), x[2].get<double>());
+        A.block<3, 3>(3 * i, 0).setIdentity();
+        A.block<3, 3>(3 * i, 3) << 0, ri(2), -ri(1), -ri(2), 0, ri(0), ri(1), -ri(0), 0;  // theta x r = -[r]x theta
+    }
+    const auto qr = A.colPivHouseholderQr();
+    for (const auto& m : g["modes"]) {
+        Eigen::VectorXd u(3 * n);
+        for (Eigen::Index i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) u(3 * i + c) = m["translations_m"][static_cast<std::size_t>(i)][c].get<double>();
+        const double rel = (A * qr.solve(u) - u).norm() / u.norm();
+        if (m["model_mode"].is_null()) EXPECT_LT(rel, 1e-9) << "rigid mode " << m["mode"];
+        else EXPECT_GT(rel, 0.1) << "elastic mode " << m["mode"];
     }
 }
 

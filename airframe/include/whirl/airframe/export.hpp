@@ -13,6 +13,12 @@
 //   modal-nastran.yaml  `kind: modal` file (the airframe file's units) reading the three NASTRAN files
 //                (`structure: format: nastran`, `modes: "7:N"` selects the elastic modes as modal.yaml; attachments by
 //                `grid` and node_axes), same propellers and settings.
+//   airframe_geometry.json  the stick model for mode-shape sketches (scripts/plot_modeshape.py), SI, basic frame:
+//                nodes (id, x_m), elements (beams, springs, rigid links as node pairs with their group), the
+//                propeller nodes, and the translations of every kept mode at every node (m per unit modal
+//                coordinate, mass-normalised); each mode carries its airframe number `mode` and `model_mode`,
+//                its place among the exported modal models' modes (= the `mode` of whirl flutter's output;
+//                null for the rigid-body modes, which are not exported).
 // Modal coordinates are those of the modal result (mass-normalised in SI); in t-mm-s the generalised matrices
 // scale by 1 / (force x length) = 1e3 and translations by 1 / length = 1e3 (tm_ops.hpp's table).
 #pragma once
@@ -27,7 +33,7 @@
 namespace whirl::airframe {
 
 struct ExportedFiles {
-    std::string modal_yaml, op4, punch, bdf, nastran_yaml;  // paths written
+    std::string modal_yaml, op4, punch, bdf, nastran_yaml, geometry;  // paths written
 };
 
 // The exported generalised stiffness: lambda_j m_j (eigenvalue times generalised mass), so that K_jj / M_jj is
@@ -40,6 +46,10 @@ inline constexpr const char* kExportOp4File = "model.op4";
 inline constexpr const char* kExportPunchFile = "modes.pch";
 inline constexpr const char* kExportBdfFile = "grids.bdf";
 inline constexpr const char* kExportNastranModalFile = "modal-nastran.yaml";
+inline constexpr const char* kExportGeometryFile = "airframe_geometry.json";
+
+// The text of airframe_geometry.json (layout above).
+std::string formatGeometryJson(const AirframeFile& af, const ModalResult& modes, const std::vector<ModeInfo>& info);
 
 // The `kind: modal` YAML text. `propeller_dir`: the folder the file will live in (the propeller files are
 // written relative to it). whirl::Error when a propeller node has no propeller_file.
@@ -49,7 +59,7 @@ std::string formatModalModelYaml(const AirframeFile& af, const ModalResult& mode
 // The `kind: modal` YAML text that reads the exported NASTRAN files (format nastran).
 std::string formatNastranModalModelYaml(const AirframeFile& af, const ModalResult& modes, const std::string& final_dir);
 
-// Writes the five files into `dir` (atomically, each); `final_dir` as above (default: dir).
+// Writes the six files into `dir` (atomically, each); `final_dir` as above (default: dir).
 ExportedFiles exportModalModel(const AirframeFile& af, const ModalResult& modes, const std::vector<ModeInfo>& info,
                                const std::string& dir, const std::string& final_dir = {});
 
