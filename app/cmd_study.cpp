@@ -32,6 +32,7 @@
 #include "commands.hpp"
 #include "mpi.hpp"
 #include "study.hpp"
+#include "whirl/airframe/export.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/sweep.hpp"
@@ -198,9 +199,14 @@ std::string pythonExe() { return fs::exists("/usr/bin/python3") ? "/usr/bin/pyth
 
 // Run a plot script; returns "" on success, else the reason (the script's message is in the log).
 std::string plot(const std::string& script, const std::vector<std::string>& args, const std::string& log) {
-    std::string cmd = pythonExe() + " '" + dataDir("scripts") + "/" + script + "'";
-    for (const auto& a : args) cmd += " '" + a + "'";
-    cmd += " >>'" + log + "' 2>&1";
+    auto quoted = [](const std::string& a) {  // one shell word: single quotes, a ' inside as '\''
+        std::string q = "'";
+        for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    };
+    std::string cmd = pythonExe() + " " + quoted(dataDir("scripts") + "/" + script);
+    for (const auto& a : args) cmd += " " + quoted(a);
+    cmd += " >>" + quoted(log) + " 2>&1";
     const int rc = std::system(cmd.c_str());
     if (rc == 0) return "";
     const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -393,6 +399,57 @@ std::string vfText(const Analysis& a) {
                        a.converged ? "" : " (NOT CONVERGED)");
 }
 
+// Aircraft studies (the structure is an airframe stick model, exported with its airframe_geometry.json): per analysis
+// the V-g-f of its elastic modes, the modes with a flutter point in colour and a close-up at each crossing
+// (scripts/plot_vgf.py --closeups), and a sketch of each flutter onset's mode shape (scripts/plot_modeshape.py).
+// Writes plots/vgf_<analysis>.png and plots/shape_<analysis>_<k>.png (k: the point's place in flutter.json) and
+// returns the report's section.
+std::string airframeFlutterPlots(const std::vector<Analysis>& an, const std::string& dir, const std::string& geometry,
+                                 const std::string& log) {
+    const ordered_json g = ordered_json::parse(schema::readTextFile(geometry));
+    const int n_rigid = g["n_rigid"].get<int>(), n_all = static_cast<int>(g["modes"].size());
+    std::ostringstream r;
+    r << "## Flutter modes of the airframe (thesis Figs. 5.3-5.15 form)\n\n"
+      << fmt::format("Mode numbers are those of the flutter output (`flutter/<analysis>/flutter.json`): mode j is the airframe's "
+                     "mode j + {0} (mode 1 is named \"mode{1}\"); the airframe's modes 1-{0} are rigid-body modes, not in the "
+                     "modal model. The V-g-f plots show its elastic modes {1}-{2} (flutter modes 1-{3}): the modes with a "
+                     "flutter point thick and coloured, the others thin grey, a close-up around each crossing (V_F, 0) and "
+                     "(V_F, f_F). The sketches show the motion u = Phi q of the flutter eigenvector at the stick model's "
+                     "nodes (`structure/airframe_geometry.json`, basic frame of the airframe file, m) at the phase of "
+                     "largest amplitude (solid) and 90 deg later (dashed), in top, front and side view, scaled for "
+                     "display; the squares are the propeller hubs.\n\n",
+                     n_rigid, n_rigid + 1, n_all, n_all - n_rigid);
+    for (const auto& a : an) {
+        const std::string d = dir + "/flutter/" + a.name;
+        const std::string vgf = "plots/vgf_" + a.name + ".png";
+        const std::string why = plot("plot_vgf.py", {d + "/flutter.json", "--out", dir + "/" + vgf, "--closeups", "--title",
+                                                     fmt::format("{}: V-g-f of the airframe's elastic modes {}-{} (flutter modes "
+                                                                 "1-{}), {}, frame P, SI",
+                                                                 a.label, n_rigid + 1, n_all, n_all - n_rigid,
+                                                                 a.json.value("method", std::string()))},
+                                     log);
+        if (!why.empty()) spdlog::warn("plot of {}: {}", a.name, why);
+        const auto& fps = a.json["flutter_points"];
+        if (fps.empty()) continue;
+        r << "### " << a.label << "\n\n" << (why.empty() ? fmt::format("![V-g-f {}]({})\n\n", a.label, vgf) : "V-g-f: " + why + "\n\n");
+        for (std::size_t k = 0; k < fps.size(); ++k) {
+            const auto& fp = fps[k];
+            if (!fp["onset"].get<bool>() || fp["divergence"].get<bool>()) continue;
+            const std::string png = fmt::format("plots/shape_{}_{}.png", a.name, k + 1);
+            const std::string w = plot("plot_modeshape.py", {d + "/flutter.json", "--geometry", geometry, "--point",
+                                                             std::to_string(k + 1), "--out", dir + "/" + png},
+                                       log);
+            if (!w.empty()) spdlog::warn("mode sketch of {} point {}: {}", a.name, k + 1, w);
+            r << fmt::format("* mode {} ({}), V_F = {:.2f} m/s, f_F = {:.3f} Hz{}: ", fp["mode"].get<int>(), fp["name"].get<std::string>(),
+                             fp["v_m_s"].get<double>(), fp["f_hz"].get<double>(),
+                             fp.value("whirl", std::string()).empty() ? "" : ", " + fp["whirl"].get<std::string>())
+              << (w.empty() ? fmt::format("![mode sketch]({})", png) : "no sketch: " + w) << "\n";
+        }
+        r << "\n";
+    }
+    return r.str();
+}
+
 std::string fmtV(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : "stable"; }
 std::string fmtVU(double v) { return std::isfinite(v) ? fmt::format("{:.2f} m/s", v) : "stable"; }
 
@@ -409,12 +466,16 @@ void runStudy(const RunOptions& o) {
     const std::string dir = o.out.empty() ? "run-" + st.name + (o.quick ? "-quick" : "") : o.out;
     const std::string log = dir + "/plots/plot.log";
     const std::string structure_source = st.structure_file;
+    std::string geometry;  // airframe_geometry.json of an airframe structure (empty: none)
     if (mpi::rank() == 0) {
         fs::create_directories(dir + "/plots");
         std::ofstream(log, std::ios::trunc).close();
         // an airframe stick model: its modal model (the file the analyses are generated from) first
         const std::string modal = exportAirframeStructure(st.structure_file, dir + "/structure");
-        if (!modal.empty()) st.structure_file = modal;
+        if (!modal.empty()) {
+            st.structure_file = modal;
+            geometry = dir + "/structure/" + airframe::kExportGeometryFile;
+        }
     }
     spdlog::info("whirl run {} -> {}{}", o.file, dir, o.quick ? " (quick)" : "");
 
@@ -481,7 +542,7 @@ void runStudy(const RunOptions& o) {
         a.json = analyseFlutter(a.model, st.method, {}, d);
         firstOnset(a);
         spdlog::info("flutter {}: V_F = {}{}", a.name, vfText(a), std::isfinite(a.v_f) ? fmt::format(" m/s, {:.3f} Hz ({})", a.f_f, a.mode) : "");
-        if (o.plots) {
+        if (o.plots && geometry.empty()) {  // an airframe's: airframeFlutterPlots
             const std::string why = plot("plot_vgf.py", {d + "/flutter.json", "--out", dir + "/plots/vgf_" + a.name + ".png"}, log);
             if (!why.empty()) spdlog::warn("plot of {}: {}", a.name, why);
         }
@@ -522,6 +583,8 @@ void runStudy(const RunOptions& o) {
         if (!why.empty()) spdlog::warn("TM plot: {}", why);
         else tm_plots.push_back("plots/tm_entries.png");
     }
+
+    const std::string airframe_section = o.plots && !geometry.empty() ? airframeFlutterPlots(an, dir, geometry, log) : "";
 
     // 6. tables, summary, report
     std::string csv = fmt::format("# whirl {} run of {} (hash {}); V_F: lowest onset of the g-method ({} speeds {:g}..{:g} m/s)\n",
@@ -906,10 +969,13 @@ void runStudy(const RunOptions& o) {
         }
         r << fmt::format("\nGrid: `{}` (structure file parameters).\n\n", grid);
     }
+    r << airframe_section;
     if (o.plots) {
         r << "## Plots\n\n";
         for (const auto& p : tm_plots) r << "![TM entries](" << p << ")\n\n";
-        for (const auto& a : an) r << fmt::format("V-g-f {}: ![vgf](plots/vgf_{}.png)\n\n", a.label, a.name);
+        for (const auto& a : an)
+            if (airframe_section.empty() || a.json["flutter_points"].empty())  // else in the airframe's section above
+                r << fmt::format("V-g-f {}: ![vgf](plots/vgf_{}.png)\n\n", a.label, a.name);
         r << "Plot messages: `plots/plot.log`.\n";
     }
     writeFileAtomic(dir + "/report.md", r.str());

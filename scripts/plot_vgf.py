@@ -77,7 +77,7 @@ def closeup(ax_g, ax_f, modes, colour, p, v_span):
     ax_f.set_xlim(vf - dv, vf + dv)
     ax_g.set_ylim(-gmax, gmax)
     ax_f.set_ylim(ff - fdev, ff + fdev)
-    ax_g.set_title(f'{"onset" if p.get("onset", True) else "recovery"} mode {p["mode"]} {p.get("name", "")}\n'
+    ax_g.set_title(f'{"onset" if p.get("onset", True) else "recovery"}: mode {p["mode"]} ({p.get("name", "")})\n'
                    f'V_F = {vf:.2f} m/s, f_F = {ff:.3f} Hz', fontsize=8)
     ax_g.set_ylabel("g [-]", fontsize=8)
     ax_f.set_ylabel("f [Hz]", fontsize=8)

@@ -22,7 +22,7 @@ TARGETS="${WHIRL_SANITIZE_TARGETS:-$TARGETS_DEFAULT}"
 # tests of programs not built here show up as <program>_NOT_BUILT; the long Simbody runs (with "all")
 EXCLUDE_DEFAULT='_NOT_BUILT$|^(ChainBlade|IdentifyQuality|PylonValidation|cli\.(Run|Sweep|Validate)\.)'
 # without the `whirl` program: its CLI tests and the plot-script tests that run it
-if [ "$TARGETS" != "all" ]; then EXCLUDE_DEFAULT="$EXCLUDE_DEFAULT|^(cli|flutter_cli)\\.|^flutter\\.plot_scripts\$|^dlm\\.plot_aero\$"; fi
+if [ "$TARGETS" != "all" ]; then EXCLUDE_DEFAULT="$EXCLUDE_DEFAULT|^(cli|flutter_cli)\\.|^flutter\\.plot_scripts\$|^dlm\\.plot_aero\$|^airframe\\.plot_modeshape\$"; fi
 EXCLUDE="${WHIRL_SANITIZE_EXCLUDE-$EXCLUDE_DEFAULT}"
 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -g1"
 

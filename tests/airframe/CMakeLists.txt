@@ -14,3 +14,10 @@ target_link_libraries(test_airframe_cli PRIVATE GTest::gtest_main nlohmann_json:
 target_compile_definitions(test_airframe_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_airframe_cli whirl)
 gtest_discover_tests(test_airframe_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
+
+# scripts/plot_vgf.py --modes/--closeups and scripts/plot_modeshape.py on `whirl flutter` of the Tuned WF export;
+# skipped (77) without matplotlib. PNGs are left in the build tree: tests/airframe/plots/.
+add_test(NAME airframe.plot_modeshape
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_modeshape_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/plots)
+set_tests_properties(airframe.plot_modeshape PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -519,6 +519,55 @@ TEST(Run, TunedWfAircraftQuickStudy) {
     EXPECT_NE(report.find("* **Slipstream factor.** TM rigid, slipstream:"), std::string::npos) << report;
     EXPECT_NE(report.find("| HR (Houbolt-Reed) | 1 mode7 |"), std::string::npos) << report;
     EXPECT_NE(report.find("124.81"), std::string::npos) << "the thesis' Table 5.1 stands beside ours in the thesis' own study";
+    EXPECT_EQ(report.find("## Flutter modes of the airframe"), std::string::npos) << "--no-plots: no plot section";
+    EXPECT_TRUE(fs::exists(out / "structure" / "airframe_geometry.json"));
+}
+
+// The aircraft report's plots (with plots on; skipped without matplotlib/numpy for /usr/bin/python3): a V-g-f with
+// close-ups per analysis and one mode sketch per flutter onset of its flutter.json, each linked once in report.md
+// and a PNG on disk.
+TEST(Run, TunedWfAircraftQuickStudyReportLinksTheFlutterModePlots) {
+    if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/numpy (Debian package python3-matplotlib)";
+    TempDir tmp;
+    std::string study = readFile(kSource + "/models/aircraft/study-tuned-wf.yaml");
+    for (const char* f : {"propeller_file: ../propeller.yaml", "structure_file: tuned-wf.yaml"}) {
+        const std::string key = std::string(f).substr(0, std::string(f).find(':'));
+        const std::string rel = std::string(f).substr(std::string(f).find(": ") + 2);
+        study.replace(study.find(f), std::string(f).size(), key + ": " + kSource + "/models/aircraft/" + rel);
+    }
+    writeFile(tmp.path() / "study.yaml", study);
+    const fs::path out = tmp.path() / "run";
+    const Result r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", out.string(), "--json"}, tmp.path());
+    ASSERT_EQ(r.code, 0) << r;
+    const std::string report = readFile(out / "report.md");
+    ASSERT_NE(report.find("## Flutter modes of the airframe"), std::string::npos) << report;
+    EXPECT_NE(report.find("elastic modes 7-30 (flutter modes 1-24)"), std::string::npos) << report;
+    auto count = [&](const std::string& s) {
+        std::size_t n = 0;
+        for (auto p = report.find(s); p != std::string::npos; p = report.find(s, p + 1)) ++n;
+        return n;
+    };
+    auto isPng = [](const fs::path& p) { return fs::exists(p) && readFile(p).substr(0, 4) == "\x89PNG"; };
+    std::size_t onsets = 0;
+    const json summary = json::parse(r.out);
+    for (const auto& a : summary["analyses"]) {
+        const std::string name = a["analysis"].get<std::string>();
+        const json fj = json::parse(readFile(out / "flutter" / name / "flutter.json"));
+        EXPECT_TRUE(isPng(out / "plots" / ("vgf_" + name + ".png"))) << name;
+        if (!fj["flutter_points"].empty())
+            EXPECT_EQ(count("![V-g-f " + a["label"].get<std::string>() + "](plots/vgf_" + name + ".png)"), 1u) << name;
+        for (std::size_t k = 0; k < fj["flutter_points"].size(); ++k) {
+            const auto& fp = fj["flutter_points"][k];
+            if (!fp["onset"].get<bool>() || fp["divergence"].get<bool>()) continue;
+            ++onsets;
+            const std::string png = "plots/shape_" + name + "_" + std::to_string(k + 1) + ".png";
+            EXPECT_EQ(count("![mode sketch](" + png + ")"), 1u) << png;
+            EXPECT_TRUE(isPng(out / png)) << png;
+        }
+    }
+    EXPECT_GE(onsets, 2u) << "HR has both whirl modes unstable inside the range";
+    EXPECT_EQ(count("![mode sketch]("), onsets);
 }
 
 // Issue 6 (thesis Fig. 2.7, SPEC §8 rung 7): `whirl validate` on the default study, two speeds bracketing the
