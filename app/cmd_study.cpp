@@ -409,7 +409,7 @@ std::string airframeFlutterPlots(const std::vector<Analysis>& an, const std::str
     const ordered_json g = ordered_json::parse(schema::readTextFile(geometry));
     const int n_rigid = g["n_rigid"].get<int>(), n_all = static_cast<int>(g["modes"].size());
     std::ostringstream r;
-    r << "## Flutter modes of the airframe (thesis Figs. 5.3-5.15 form)\n\n"
+    r << "## Flutter modes of the airframe (V-g-f in the form of thesis Figs. 5.3/5.4)\n\n"
       << fmt::format("Mode numbers are those of the flutter output (`flutter/<analysis>/flutter.json`): mode j is the airframe's "
                      "mode j + {0} (mode 1 is named \"mode{1}\"); the airframe's modes 1-{0} are rigid-body modes, not in the "
                      "modal model. The V-g-f plots show its elastic modes {1}-{2} (flutter modes 1-{3}): the modes with a "

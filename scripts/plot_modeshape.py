@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Mode-shape sketch of a flutter mode of an airframe stick model (thesis Figs. 5.5/5.6 style).
+"""Mode-shape sketch of a flutter mode of an airframe stick model (top, front and side view).
 
     whirl modes models/aircraft/tuned-wf.yaml --out out/wf
     whirl flutter out/wf/modal-nastran.yaml --out out/wf/flutter
