@@ -423,9 +423,9 @@ std::string airframeFlutterPlots(const std::vector<Analysis>& an, const std::str
         const std::string d = dir + "/flutter/" + a.name;
         const std::string vgf = "plots/vgf_" + a.name + ".png";
         const std::string why = plot("plot_vgf.py", {d + "/flutter.json", "--out", dir + "/" + vgf, "--closeups", "--title",
-                                                     fmt::format("{}: V-g-f of the airframe's elastic modes {}-{} (flutter modes "
-                                                                 "1-{}), {}, frame P, SI",
-                                                                 a.label, n_rigid + 1, n_all, n_all - n_rigid,
+                                                     fmt::format("{} (models/{}.yaml): V-g-f of the airframe's elastic modes {}-{} "
+                                                                 "(flutter modes 1-{}), {}, frame P, SI",
+                                                                 a.label, a.name, n_rigid + 1, n_all, n_all - n_rigid,
                                                                  a.json.value("method", std::string()))},
                                      log);
         if (!why.empty()) spdlog::warn("plot of {}: {}", a.name, why);

@@ -151,7 +151,8 @@ def main():
         if gs_all:
             lim = 1.15 * max(gs_all)
             ax1.set_ylim(-lim, lim)
-    ax1.legend(fontsize=7 if len(modes) <= 12 or highlight else 6, ncol=1 if len(modes) <= 12 or highlight else 2)
+    many = len(modes) > 12 and not highlight  # a legend entry per mode: two columns, smaller
+    ax1.legend(fontsize=6 if many else 7 if highlight else 8, ncol=2 if many else 1)
     sel = f', modes {a.modes}' if a.modes else ''
     title = a.title or f'{data.get("file", "")} ({data.get("method", "")}{sel}), frame P, SI'
     ax1.set_title(title, fontsize=9)
