@@ -14,14 +14,15 @@ model's first mode). For a modal model exported from an airframe (`whirl modes A
 mode 1 is the airframe's first elastic mode: the airframe's modes 7-30 are modes 1-24 here, named "mode7" to
 "mode30" (airframe_geometry.json of the export lists both numbers).
 
-Options: --modes A:B draws only modes A to B (flutter points of other modes are left out); --highlight draws
-the modes with a flutter point thick and in colour, the others thin and grey; --closeups adds, per flutter
-point (onsets first, at most --max-closeups), a V-g panel zoomed around (V_F, 0) and a V-f panel zoomed around
-(V_F, f_F) (it implies --highlight). Needs matplotlib (Debian: python3-matplotlib); exits 2 without it, 1 on
-unreadable input or a mode range that selects no mode of the file.
+Options: --modes A:B draws only modes A to B (flutter points of other modes are left out; a range beyond
+the file's modes is refused); --highlight draws the modes with a flutter point thick and in colour, the others
+thin and grey; --closeups adds, per flutter point (onsets first, at most --max-closeups), a V-g panel zoomed
+around (V_F, 0) and a V-f panel zoomed around (V_F, f_F) (it implies --highlight). Needs matplotlib (Debian:
+python3-matplotlib); exits 2 without it, 1 on unreadable input or a bad mode range.
 """
 import argparse
 import math
+import re
 
 from whirl_plot import fail, pyplot, read_json, save_png
 
@@ -39,6 +40,15 @@ def parse_modes(spec, modes):
     if len(parts) != 2 or parts[0] < 1 or parts[1] < parts[0]:
         fail(PROG, f"--modes '{spec}': must be A:B with 1 <= A <= B")
     numbers = [m["mode"] for m in modes]
+    if parts[0] < min(numbers) or parts[1] > max(numbers):
+        hint = ""
+        # an airframe export names mode j "mode<j + number of rigid-body modes>": say how the numbers relate
+        offsets = {int(g.group(1)) - m["mode"] for m in modes for g in [re.fullmatch(r"mode(\d+)", str(m.get("name", "")))] if g}
+        if len(offsets) == 1 and min(offsets) > 0:
+            k = offsets.pop()
+            hint = (f' (the flutter output numbers the modes of the modal model: here mode j is the airframe\'s mode '
+                    f'j + {k}, so the airframe\'s modes {min(numbers) + k}-{max(numbers) + k} are {min(numbers)}:{max(numbers)})')
+        fail(PROG, f"--modes '{spec}': must lie within the file's modes {min(numbers)}-{max(numbers)}{hint}")
     chosen = [m for m in modes if parts[0] <= m["mode"] <= parts[1]]
     if not chosen:
         fail(PROG, f"--modes '{spec}': no mode of the file in that range (it has modes {min(numbers)}-{max(numbers)})")

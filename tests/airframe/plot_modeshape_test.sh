@@ -47,7 +47,8 @@ refuse() {  # refuse CODE WORD args...: the script must exit CODE and name WORD 
     grep -q -- "$word" "$work/bad.err" || { echo "FAIL: no clear message ($word): $*"; cat "$work/bad.err"; exit 1; }
     [ ! -e "$work/bad.png" ] || { echo "FAIL: a PNG was written: $*"; exit 1; }
 }
-refuse 1 "no mode of the file" "$src/scripts/plot_vgf.py" "$work/fl" --modes 25:30
+refuse 1 "within the file's modes 1-24" "$src/scripts/plot_vgf.py" "$work/fl" --modes 25:30
+refuse 1 "airframe's modes 7-30 are 1:24" "$src/scripts/plot_vgf.py" "$work/fl" --modes 7:30
 refuse 1 "1 <= A <= B" "$src/scripts/plot_vgf.py" "$work/fl" --modes 9:3
 refuse 1 "integers" "$src/scripts/plot_vgf.py" "$work/fl" --modes 7-30
 refuse 1 "must be in 1.." "$src/scripts/plot_modeshape.py" "$work/fl" --geometry "$work/wf/airframe_geometry.json" --point 99
