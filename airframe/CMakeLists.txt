@@ -11,7 +11,8 @@ add_library(whirl_airframe
   src/calculix_writer.cpp
   src/calculix_run.cpp
   src/airframe_file.cpp
-  src/export.cpp)
+  src/export.cpp
+  src/strips.cpp)
 target_include_directories(whirl_airframe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_airframe PUBLIC whirl_common Eigen3::Eigen PRIVATE whirl_nastran fmt::fmt)
 # airframe/ never includes Simbody (SPEC §9): Eigen's internal range checks may be off (NDEBUG stays undefined).

@@ -1,5 +1,6 @@
 // Airframe model files (`kind: airframe`): the key declarations and the reader into airframe::Model.
 #include "whirl/airframe/airframe_file.hpp"
+#include "whirl/airframe/strips.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -164,8 +165,9 @@ Factors factorsOf(const std::string& units) {
     return f;
 }
 
-// Integer ids from a list key; fails at the item that is not a positive integer.
-std::vector<int> idList(const Record& r, const std::string& key) {
+}  // namespace
+
+std::vector<int> nodeIdList(const Record& r, const std::string& key) {
     const std::vector<double> v = r.reals(key);
     std::vector<int> out;
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -175,6 +177,8 @@ std::vector<int> idList(const Record& r, const std::string& key) {
     }
     return out;
 }
+
+namespace {
 
 Mat3 mat3Of(const Record& r, const std::string& key) {
     const auto m = r.matrix(key);
@@ -227,13 +231,15 @@ const Schema& airframeFileSchema() {
                "to this file, holding an `aero:` map of a modal file (its splines name this file's node IDs as GRID IDs, lengths "
                "in this file's units) and optionally a `flutter:` map that replaces the export's default flutter settings; "
                "copied into DIR/modal-nastran.yaml (the inline modal.yaml carries no grid modes and stays without), e.g. "
-               "models/aircraft/aero-dlm.yaml");
+               "models/aircraft/aero-dlm.yaml; or Theodorsen strips on lines of this file's nodes (`kind: theodorsen_strips` "
+               "with `strip_lines`, see 'airframe strip aero'), whose plunge and pitch per mode the export computes, e.g. "
+               "models/aircraft/aero-strips.yaml. Switching this key switches the aircraft between the two");
         return s;
     }();
     return s;
 }
 
-std::vector<const Schema*> airframeFileSchemas() { return {&airframeFileSchema()}; }
+std::vector<const Schema*> airframeFileSchemas() { return {&airframeFileSchema(), &stripAeroSchema()}; }
 
 AirframeFile loadAirframeFile(const std::string& path) { return parseAirframeText(schema::readTextFile(path), path); }
 
@@ -321,7 +327,7 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
 
     // ---- beams ----
     for (const Record& b : r.objects("beams")) {
-        const std::vector<int> ids = idList(b, "nodes");
+        const std::vector<int> ids = nodeIdList(b, "nodes");
         if (ids.size() < 2) b.fail("nodes", "a beam line needs at least 2 nodes", std::to_string(ids.size()));
         for (std::size_t i = 0; i < ids.size(); ++i) checkNodeItem(b, "nodes", i, ids[i]);
         const std::string sname = b.text("section");
@@ -390,7 +396,7 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
             Spring sp;
             sp.id = c.integer("id");
             claimId(c, "id", sp.id);
-            const std::vector<int> ids = idList(c, "nodes");
+            const std::vector<int> ids = nodeIdList(c, "nodes");
             for (std::size_t i = 0; i < 2; ++i) checkNodeItem(c, "nodes", i, ids[i]);
             if (ids[0] == ids[1]) c.failItem("nodes", 1, "the two nodes must differ", std::to_string(ids[1]));
             sp.node_a = ids[0];
@@ -422,7 +428,7 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
             claimId(c, "id", l.id);
             l.independent = c.integer("independent");
             checkNode(c, "independent", l.independent);
-            l.dependent = idList(c, "dependent");
+            l.dependent = nodeIdList(c, "dependent");
             for (std::size_t i = 0; i < l.dependent.size(); ++i) {
                 checkNodeItem(c, "dependent", i, l.dependent[i]);
                 if (l.dependent[i] == l.independent) c.failItem("dependent", i, "a node cannot depend on itself", std::to_string(l.dependent[i]));

@@ -1,6 +1,7 @@
 // Export of an airframe modal result: `kind: modal` YAML and NASTRAN OP4 / punch / bulk-data files
 // (layout in whirl/airframe/export.hpp).
 #include "whirl/airframe/export.hpp"
+#include "whirl/airframe/strips.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -112,6 +113,7 @@ std::string formatModalModelYaml(const AirframeFile& af, const ModalResult& r, c
 struct AeroFragment {
     std::string text;
     bool has_flutter = false;
+    bool strip_lines = false;  // Theodorsen strips on node lines (whirl/airframe/strips.hpp): computed, not copied
 };
 AeroFragment readAeroFragment(const AirframeFile& af) {
     AeroFragment f;
@@ -128,6 +130,7 @@ AeroFragment readAeroFragment(const AirframeFile& af) {
                              "an aero_file holds only `aero:` and `flutter:` (the rest of the modal file comes from the export)");
     }
     f.has_flutter = static_cast<bool>(n["flutter"]);
+    f.strip_lines = isStripLineAero(n["aero"]);
     if (f.text.empty() || f.text.back() != '\n') f.text += '\n';
     return f;
 }
@@ -165,7 +168,17 @@ std::string formatNastranModalModelYaml(const AirframeFile& af, const ModalResul
         }
     }
     if (!aero.has_flutter) o << kFlutterSettings;
-    if (!aero.text.empty())
+    if (aero.strip_lines) {
+        const StripAero sa = readStripAero(aero.text, af.aero_path, af);
+        std::vector<AirframeStrip> strips;
+        for (const StripLine& line : sa.lines)
+            for (AirframeStrip& s : computeStrips(line, af.model, r, k0, n_all - k0)) strips.push_back(std::move(s));
+        o << "# ---- airframe aerodynamics: Theodorsen strips on the node lines of " << af.aero_path
+          << " (the airframe file's aero_file, hash " << hashText(aero.text) << ")\n"
+          << formatStripAeroYaml(sa, strips, af.units, af.aero_path);
+        if (aero.has_flutter)
+            o << "# ---- flutter settings: copied from " << af.aero_path << "\n" << topLevelBlock(aero.text, af.aero_path, "flutter", false);
+    } else if (!aero.text.empty())
         o << "# ---- airframe aerodynamics" << (aero.has_flutter ? " and flutter settings" : "") << ": copied from " << af.aero_path
           << " (the airframe file's aero_file, hash " << hashText(aero.text) << ")\n"
           << aero.text;

@@ -53,6 +53,9 @@ std::vector<const schema::Schema*> airframeFileSchemas();  // for `whirl schema`
 AirframeFile loadAirframeFile(const std::string& path);
 AirframeFile parseAirframeText(const std::string& text, const std::string& path);
 
+// Integer node ids from the list `key` of `r`; fails at the item that is not a positive integer.
+std::vector<int> nodeIdList(const schema::Record& r, const std::string& key);
+
 // Whether the file is a regular file holding a YAML map whose top-level `kind` is `airframe` (false for
 // unreadable, non-regular (FIFO: not read) or other files).
 bool isAirframeFile(const std::string& path);
