@@ -5,7 +5,8 @@ whirl_add_test(test_airframe whirl_airframe TIMEOUT 900
   test_airframe_elements.cpp
   test_airframe_assembly.cpp
   test_airframe_calculix.cpp
-  test_airframe_file.cpp)
+  test_airframe_file.cpp
+  test_airframe_strips.cpp)
 target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_flutter fmt::fmt)
 
 # `whirl modes` / `whirl describe` on models/aircraft/ and `whirl flutter` on the tuned configurations (the real binary)
