@@ -259,3 +259,85 @@ TEST(TunedAircraft, BadAeroFileExitsTwoNamingFileAndKey) {
     EXPECT_NE(r.err.find("holds only `aero:` and `flutter:`"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(tmp.path() / "y" / "modal-nastran.yaml"));
 }
+
+namespace {
+// a copy of models/aircraft/FILE in `dir` with the propeller file absolute and `aero_file` naming `aero` (absolute)
+fs::path airframeWithAero(const std::string& file, const fs::path& dir, const std::string& aero) {
+    std::string t = readFile(kDir + file);
+    const std::string rel = "propeller_file: ../propeller.yaml";
+    for (auto p = t.find(rel); p != std::string::npos; p = t.find(rel)) t.replace(p, rel.size(), "propeller_file: " + kSource + "/models/propeller.yaml");
+    const std::string key = "\naero_file: aero-dlm.yaml";  // the key, not the header's mention
+    const auto at = t.find(key);
+    EXPECT_NE(at, std::string::npos);
+    t.replace(at, key.size(), "\naero_file: " + aero);
+    const fs::path af = dir / file;
+    writeFile(af, t);
+    return af;
+}
+}  // namespace
+
+// Tuned BTF with Theodorsen strips (aero-strips.yaml: the DLM's wing and HTP planform on the same node lines) against
+// the doublet lattice (aero-dlm.yaml): the same symmetric bending-torsion branch flutters inside 1.4 V_D, no whirl,
+// at nearly the same frequency; strip theory has no tip loss (full two-dimensional lift up to the tips, where the
+// torsion and bending of the branch are largest), so it flutters at a lower speed than the DLM, within 15 %.
+TEST(TunedAircraft, TunedBtfFluttersInBendingTorsionWithStripsAsWithTheDlm) {
+    TempDir tmp;
+    json fp[2];
+    const char* aero[2] = {"aero-strips.yaml", "aero-dlm.yaml"};
+    for (int i = 0; i < 2; ++i) {
+        const fs::path dir = tmp.path() / aero[i];
+        fs::create_directories(dir);
+        const fs::path af = airframeWithAero("tuned-btf.yaml", dir, kDir + aero[i]);
+        const json modes = exportModel(af.string(), dir / "export", dir);
+        const json g = flutter(dir / "export" / "modal-nastran.yaml", dir / "fl", "g");
+        EXPECT_EQ(g["airframe_aero"], i == 0 ? "theodorsen_strips" : "dlm");
+        const auto on = onsets(g);
+        ASSERT_EQ(on.size(), 1u) << g["flutter_points"].dump();
+        fp[i] = on[0];
+        EXPECT_FALSE(whirls(fp[i])) << fp[i].dump();
+        const json& sm = structuralMode(modes, fp[i]);
+        EXPECT_EQ(sm["symmetry"], "symmetric") << sm.dump();
+        std::printf("  %s: %s (%s) %.2f m/s, %.3f Hz\n", aero[i], fp[i]["name"].get<std::string>().c_str(),
+                    sm["kind"].get<std::string>().c_str(), fp[i]["v_m_s"].get<double>(), fp[i]["f_hz"].get<double>());
+    }
+    EXPECT_EQ(fp[0]["name"], fp[1]["name"]);  // the same structural branch
+    const double vs = fp[0]["v_m_s"].get<double>(), vd = fp[1]["v_m_s"].get<double>();
+    EXPECT_LT(vs, vd);
+    EXPECT_GT(vs, 0.85 * vd);
+    EXPECT_NEAR(fp[0]["f_hz"].get<double>(), fp[1]["f_hz"].get<double>(), 0.02 * fp[1]["f_hz"].get<double>());
+}
+
+// A bad line of strips is an input error (exit 2) naming the aero_file, the key and the rule; nothing is exported.
+TEST(TunedAircraft, BadStripLineExitsTwoNamingTheKey) {
+    TempDir tmp;
+    const std::string good = readFile(kDir + "aero-strips.yaml");
+    struct Case {
+        std::string from, to, key, rule;
+    };
+    const std::vector<Case> cases = {
+        {"nodes: [90, 89,", "nodes: [99990, 89,", "aero.strip_lines[0].nodes[0]", "not a node of the airframe"},
+        {"nodes: [127, 126, 125, 124, 123, 122, 121, 120, 119, 118, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117]",
+         "nodes: [127]", "aero.strip_lines[1].nodes", "at least 2 nodes"},
+        {"chord: 1900", "chord: 0", "aero.strip_lines[0].chord", "> 0"},
+        {"n_strips: 34,", "n_strips: 34, edges: [0, 17000],", "aero.strip_lines[0].n_strips", "not both"},
+        {"  kind: theodorsen_strips\n", "  kind: theodorsen_strips\n  tip_loss: true\n", "aero.tip_loss", "unknown key"},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Case& c = cases[i];
+        std::string t = good;
+        const auto at = t.find(c.from);
+        ASSERT_NE(at, std::string::npos) << c.from;
+        t.replace(at, c.from.size(), c.to);
+        const fs::path dir = tmp.path() / std::to_string(i);
+        fs::create_directories(dir);
+        const fs::path aero = dir / "aero-strips.yaml";
+        writeFile(aero, t);
+        const fs::path af = airframeWithAero("tuned-btf.yaml", dir, aero.string());
+        const auto r = runWhirl({"modes", af.string(), "--out", (dir / "x").string()}, dir);
+        EXPECT_EQ(r.code, 2) << r;
+        EXPECT_NE(r.err.find(aero.string()), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("key '" + c.key + "'"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.rule), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "x" / "modal-nastran.yaml"));
+    }
+}
