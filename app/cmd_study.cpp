@@ -296,12 +296,6 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
     if (slipstream && !(aero && aero.IsMap()))
         throw InputError(st.file, st.slipstreams_line, "slipstream",
                          fmt::format("needs airframe aerodynamics (the key aero of the structure {})", st.structure_file));
-    if (slipstream && aero["kind"] && aero["kind"].as<std::string>() != "dlm")
-        throw InputError(st.file, st.slipstreams_line, "slipstream",
-                         fmt::format("the slipstream factor w_kk (thesis Eq. 2.21 / 5.3) acts on doublet-lattice boxes only; the "
-                                     "structure {} has airframe aerodynamics of kind {} (switch its aero_file to the doublet "
-                                     "lattice, or drop slipstream: true; models/aircraft/README.md)",
-                                     st.structure_file, aero["kind"].as<std::string>()));
     if (aero && aero.IsMap()) {
         for (const char* k : {"grids_file", "grid_modes_file"})
             if (aero[k]) aero[k] = relativeTo(copyInput(resolved(aero[k]), dir), path);

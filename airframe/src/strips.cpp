@@ -60,8 +60,9 @@ const Schema& stripAeroSchema() {
                  "The `aero:` map of an airframe file's aero_file for Theodorsen strips on node lines (e.g. "
                  "models/aircraft/aero-strips.yaml): the export `whirl modes FILE --out DIR` computes every strip's plunge "
                  "and pitch per exported mode and writes an ordinary `kind: theodorsen_strips` map into "
-                 "DIR/modal-nastran.yaml. Lengths in the airframe file's units. No tip loss, no slipstream factor (README "
-                 "\"Aircraft aerodynamics\").");
+                 "DIR/modal-nastran.yaml (each strip with its centre, so that `slipstreams` added there, e.g. by a study's "
+                 "`slipstream: true`, scale the forces of the strips inside by w_kk). Lengths in the airframe file's units. No "
+                 "tip loss (README \"Aircraft aerodynamics\").");
         s.choice("kind", {"theodorsen_strips"}, "Strip theory (Theodorsen typical sections)").req();
         s.real("ref_length", kLength, "Reference length b of the reduced frequency k = omega b / V (default: the first line's semichord)")
             .positive();
@@ -212,8 +213,8 @@ std::string formatStripAeroYaml(const StripAero& aero, const std::vector<Airfram
     std::ostringstream o;
     o << "# Theodorsen strips computed by the export from the node lines of " << source << ": per strip span, chord (" << lu
       << "), elastic axis a;\n# plunge h (" << lu << " per modal coordinate, positive down) and pitch alpha (rad, nose up) at the "
-      << "strip's elastic axis, one value per mode;\n# the comment after each strip: its line and centre [x, y, z] (" << lu
-      << ", basic axes).\n";
+      << "strip's elastic axis, one value per mode;\n# centre [x, y, z] (" << lu
+      << ", basic axes) of the strip on its elastic axis (where aero.slipstreams apply); the comment: its line.\n";
     o << "aero:\n  kind: theodorsen_strips\n  ref_length: " << num(aero.ref_length_m / L) << "\n  strips:\n";
     for (const AirframeStrip& s : strips) {
         o << "    - {span: " << num(s.span_m / L) << ", chord: " << num(s.chord_m / L) << ", elastic_axis: " << num(s.elastic_axis)
@@ -221,7 +222,8 @@ std::string formatStripAeroYaml(const StripAero& aero, const std::vector<Airfram
         for (Eigen::Index k = 0; k < s.plunge_m.size(); ++k) o << (k ? ", " : "") << num(s.plunge_m(k) / L);
         o << "],\n       pitch: [";
         for (Eigen::Index k = 0; k < s.pitch_rad.size(); ++k) o << (k ? ", " : "") << num(s.pitch_rad(k));
-        o << fmt::format("]}}   # {} [{:.6g}, {:.6g}, {:.6g}]\n", s.line, s.centre_m.x() / L, s.centre_m.y() / L, s.centre_m.z() / L);
+        o << "],\n       centre: [" << num(s.centre_m.x() / L) << ", " << num(s.centre_m.y() / L) << ", " << num(s.centre_m.z() / L)
+          << "]}   # " << s.line << "\n";
     }
     return o.str();
 }

@@ -186,7 +186,7 @@ void addModelKeys(Schema& s) {
              "kind dlm, inline structure: modal motion of the grids, 6 rows per grid in the order of `grids` (T1 T2 T3 R1 "
              "R2 R3: translations and rotation vector, aerodynamic frame), one column per mode (6 n_grid x n)");
     s.text("grid_modes_file", "File with `grid_modes` instead (CSV or FILE.h5:/dataset)");
-    s.objects("slipstreams", slipstreamSchema(), "kind dlm: propeller slipstreams (factor w_kk on the boxes inside)");
+    s.objects("slipstreams", slipstreamSchema(), "kind dlm or theodorsen_strips: propeller slipstreams (factor w_kk on the boxes / strips inside)");
     s.text("cache", "kind dlm: HDF5 cache of the Q(k) table, relative to this file (reused while geometry, modes, Mach and "
                     "k list are unchanged); the default MODEL.dlm-cache.h5 is this file's name + .dlm-cache.h5 beside it; "
                     "\"none\": no cache")
@@ -199,6 +199,25 @@ std::vector<int> ModelAeroInput::gridIds() const {
         for (int g : s.grid_ids)
             if (std::find(ids.begin(), ids.end(), g) == ids.end()) ids.push_back(g);
     return ids;
+}
+
+std::vector<Slipstream> readSlipstreams(const Record& ae, double f, std::vector<std::string>* names) {
+    std::vector<Slipstream> out;
+    if (!ae.has("slipstreams")) return out;
+    for (const Record& r : ae.objects("slipstreams")) {
+        Slipstream s;
+        s.hub = vec3(r.reals("hub"), f);
+        if (r.has("axis")) {
+            s.axis = vec3(r.reals("axis"), 1.0);
+            if (!(s.axis.norm() > 0.0)) r.fail("axis", "must not be zero");
+        }
+        s.diameter_m = r.real("diameter") * f;
+        s.thrust_over_q_m2 = r.real("thrust_over_q") * f * f;
+        s.delta_y_m = r.real("delta_y") * f;
+        out.push_back(s);
+        if (names) names->push_back(r.text("name"));
+    }
+    return out;
 }
 
 ModelAeroInput readModelAero(const Record& ae, double f, const std::string& model_file) {
@@ -279,21 +298,7 @@ ModelAeroInput readModelAero(const Record& ae, double f, const std::string& mode
     }
 
     // ---- slipstreams ----
-    if (ae.has("slipstreams")) {
-        for (const Record& r : ae.objects("slipstreams")) {
-            Slipstream s;
-            s.hub = vec3(r.reals("hub"), f);
-            if (r.has("axis")) {
-                s.axis = vec3(r.reals("axis"), 1.0);
-                if (!(s.axis.norm() > 0.0)) r.fail("axis", "must not be zero");
-            }
-            s.diameter_m = r.real("diameter") * f;
-            s.thrust_over_q_m2 = r.real("thrust_over_q") * f * f;
-            s.delta_y_m = r.real("delta_y") * f;
-            in.slipstreams.push_back(s);
-            in.slipstream_names.push_back(r.text("name"));
-        }
-    }
+    in.slipstreams = readSlipstreams(ae, f, &in.slipstream_names);
 
     // ---- cache ----
     const std::string c = ae.text("cache");

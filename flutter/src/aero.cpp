@@ -142,7 +142,7 @@ AirframeAero theodorsenStripAero(std::vector<TheodorsenStrip> strips, double ref
         MatXc Q = MatXc::Zero(n, n);
         for (std::size_t i = 0; i < strips.size(); ++i) {
             const auto& s = strips[i];
-            Q += P[i].transpose() * typicalSectionQ(k * s.b / ref_length, s.b, s.a, s.span) * P[i];
+            Q += s.factor * (P[i].transpose() * typicalSectionQ(k * s.b / ref_length, s.b, s.a, s.span) * P[i]);
         }
         return Q;
     };

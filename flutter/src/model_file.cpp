@@ -2,6 +2,8 @@
 #include "whirl/flutter/model_file.hpp"
 
 #include "whirl/error.hpp"
+#include "whirl/dlm/aero.hpp"
+#include "whirl/dlm/model_input.hpp"
 #include "whirl/flutter/aero.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
@@ -243,6 +245,9 @@ const Schema& stripSchema() {
             .def(0.0).atLeast(-1).atMost(1);
         s.reals("plunge", "m", "Modal plunge h at the strip's elastic axis, one value per mode").req();
         s.reals("pitch", "rad", "Modal pitch alpha at the strip, one value per mode").req();
+        s.reals("centre", "m (SI) | mm", "Centre [x, y, z] of the strip on its elastic axis (aerodynamic frame); needed by "
+                                         "aero.slipstreams, which scale the forces of the strips inside by w_kk")
+            .size(3);
         return s;
     }();
     return s;
@@ -866,6 +871,28 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
             s.pitch = Eigen::Map<const VecXd>(al.data(), n);
             strips.push_back(s);
         }
+        if (ae.has("slipstreams")) {
+            // thesis Eq. 2.21 / 5.3 as on the doublet-lattice boxes: the strips whose centre lies in a slipstream
+            // carry w_kk times their forces (dy default: the total span of those strips)
+            const auto rows = ae.objects("strips");
+            std::vector<Eigen::Vector3d> centres;
+            std::vector<int> index;
+            std::vector<double> width;
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                if (!rows[i].has("centre")) rows[i].fail("centre", "needed by aero.slipstreams (the strips inside get w_kk)");
+                const auto c = rows[i].reals("centre");
+                centres.emplace_back(c[0] * lFactor, c[1] * lFactor, c[2] * lFactor);
+                index.push_back(static_cast<int>(i));
+                width.push_back(strips[i].span);
+            }
+            Eigen::VectorXd f;
+            try {
+                f = dlm::slipstreamPointFactors(centres, index, width, dlm::readSlipstreams(ae, lFactor), path);
+            } catch (const InputError& e) {
+                ae.fail("slipstreams", e.rule(), e.key());
+            }
+            for (std::size_t i = 0; i < strips.size(); ++i) strips[i].factor = f(static_cast<Eigen::Index>(i));
+        }
         const double b = ae.has("ref_length") ? ae.real("ref_length") * lFactor : strips.front().b;
         m.aero = theodorsenStripAero(strips, b, out.rho);
     } else if (out.aero_kind == "dlm") {
@@ -881,9 +908,11 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
             if (ae.has(k)) ae.fail(k, "not used without aero kind tabulated / theodorsen_strips / dlm");
     }
     if (out.aero_kind != "dlm") {
-        for (const char* k : {"surfaces", "splines", "k_list", "grids", "grids_file", "grid_modes", "grid_modes_file", "slipstreams",
-                              "mach", "symmetry", "cache"})
+        for (const char* k : {"surfaces", "splines", "k_list", "grids", "grids_file", "grid_modes", "grid_modes_file", "mach",
+                              "symmetry", "cache"})
             if (ae.has(k)) ae.fail(k, "used only with aero kind dlm");
+        if (out.aero_kind != "theodorsen_strips" && ae.has("slipstreams"))
+            ae.fail("slipstreams", "used only with aero kind dlm or theodorsen_strips");
     }
     try {
         m.validate();

@@ -7,7 +7,8 @@
 #         span along the wing's elastic-axis nodes (left tip, centre node, right tip), the DLM's spanwise boxes
 #   HTP   chord 1.3 m, 20 strips along the HTP nodes; fuselage, VTP, nacelles: none
 # Two-dimensional Theodorsen sections (NACA Rep. 496), incompressible: no tip loss, no interference between wing
-# and HTP, no propeller slipstream factor. Same flutter settings as aero-dlm.yaml.
+# and HTP. A study's slipstream factor w_kk (thesis Eq. 2.21 / 5.3) scales the forces of the strips whose centre
+# lies in a propeller's slipstream, as it does the DLM boxes'. Same flutter settings as aero-dlm.yaml.
 aero:
   kind: theodorsen_strips
   ref_length: 950   # b: the wing semichord (mm), as aero-dlm.yaml

@@ -11,6 +11,7 @@
 //    whirl::InputError naming FILE:LINE and the key.
 #include "pylon.hpp"
 
+#include "whirl/dlm/aero.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/aero.hpp"
 #include "whirl/flutter/model_file.hpp"
@@ -201,6 +202,53 @@ flutter:
     for (double k : {0.0, 0.05, 0.3, 1.2}) {
         const MatXc a = f.model.aero->Q(k), b = typicalSectionQ(k, 0.25, -0.2, 2.0);
         EXPECT_LT((a - b).norm(), 1e-14 * b.norm()) << k;
+    }
+}
+
+// Slipstream factor on Theodorsen strips (thesis Eq. 2.21 / 5.3, as on doublet-lattice boxes): the strip whose centre
+// lies in the propeller's cylinder carries w_kk times its forces, w_kk from slipstreamFactor with dy = its span;
+// the others are unchanged. A strip without `centre` is an input error naming the key.
+TEST(ModalFile, SlipstreamScalesTheForcesOfTheStripsInsideByWkk) {
+    const std::string base = R"(kind: modal
+name: strips
+structure:
+  n_modes: 2
+  mass: [[1, 0], [0, 1]]
+  stiffness: [[1, 0], [0, 1]]
+aero:
+  kind: theodorsen_strips
+  strips:
+    - {span: 1.0, chord: 0.5, elastic_axis: -0.2, plunge: [1, 0.3], pitch: [0.1, 1], centre: [0.1, -1.5, 0]}
+    - {span: 1.0, chord: 0.5, elastic_axis: -0.2, plunge: [0.5, -0.2], pitch: [0.4, 0.7], centre: [0.1, 1.5, 0]}
+)";
+    const std::string ss = "  slipstreams:\n    - {name: right, hub: [-2, 1.6, 0.1], diameter: 2.5, thrust_over_q: 0.2851}\n";
+    const ModalModelFile a = parseModalModelText(base + "flutter:\n  rho: 1.2\n", "strips.yaml", testResolver());
+    const ModalModelFile b = parseModalModelText(base + ss + "flutter:\n  rho: 1.2\n", "strips.yaml", testResolver());
+    const double w = dlm::slipstreamFactor(2.5, 1.0, 0.2851);
+    ASSERT_GT(w, 1.01);
+    MatXd P(2, 2);
+    P << 0.5, -0.2, 0.4, 0.7;  // the second strip: rows h, alpha; columns the modes
+    for (double k : {0.0, 0.1, 0.6}) {
+        const MatXc Q2 = P.transpose().cast<cdouble>() * typicalSectionQ(k, 0.25, -0.2, 1.0) * P.cast<cdouble>();
+        const MatXc d = b.model.aero->Q(k) - a.model.aero->Q(k);
+        EXPECT_LT((d - (w - 1.0) * Q2).norm(), 1e-13 * Q2.norm()) << k;
+    }
+    std::string nocentre = base + ss;
+    nocentre.replace(nocentre.find(", centre: [0.1, -1.5, 0]"), 24, "");
+    try {
+        parseModalModelText(nocentre, "strips.yaml", testResolver());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), "aero.strips[0].centre");
+    }
+    // a slipstream that misses every strip
+    std::string miss = base + ss;
+    miss.replace(miss.find("hub: [-2, 1.6, 0.1]"), 19, "hub: [-2, 9.0, 0.1]");
+    try {
+        parseModalModelText(miss, "strips.yaml", testResolver());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.key(), "aero.slipstreams");
     }
 }
 

@@ -83,5 +83,11 @@ struct Slipstream {
 // Throws whirl::InputError (key 'slipstreams[i].<field>') for D <= 0, T/q < 0, a zero axis.
 Eigen::VectorXd slipstreamBoxFactors(const Lattice& lattice, const std::vector<Slipstream>& slipstreams,
                                      std::vector<double>* wkk = nullptr);
+// The same rule on any load points, each in a spanwise strip (strip_of_point indexes strip_width, the strip's width
+// across the flow [m], which sums to dy where delta_y_m is 0), e.g. the Theodorsen strips of an airframe; `source`
+// names the input in the errors. slipstreamBoxFactors is this on the lattice's boxes and box strips.
+Eigen::VectorXd slipstreamPointFactors(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& strip_of_point,
+                                       const std::vector<double>& strip_width, const std::vector<Slipstream>& slipstreams,
+                                       const std::string& source, std::vector<double>* wkk = nullptr);
 
 }  // namespace whirl::dlm

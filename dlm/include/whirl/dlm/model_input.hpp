@@ -55,6 +55,10 @@ struct ModelAeroInput {
     std::vector<int> gridIds() const;  // every grid ID the splines use, in order of first use
 };
 
+// The `slipstreams` entries of the aero record `ae` (lengths times length_to_si; names optional); also read by the
+// Theodorsen strips of a modal file.
+std::vector<Slipstream> readSlipstreams(const schema::Record& ae, double length_to_si, std::vector<std::string>* names = nullptr);
+
 // Reads the DLM keys of `ae` (the aero record, kind dlm). InputError at the record's key for every rule:
 // surfaces (CAERO1 rules of Lattice), splines (known surface name, box indices, at least 2 / 3 grids),
 // Mach in [0, 1), k list increasing from 0, slipstream data. `model_file` names the default cache

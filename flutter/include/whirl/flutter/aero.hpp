@@ -50,6 +50,7 @@ AirframeAero tabulatedAero(std::vector<double> k, std::vector<MatXc> Q, double r
 struct TheodorsenStrip {
     double span = 0.0, b = 0.0, a = 0.0;
     VecXd plunge, pitch;  // n values each
+    double factor = 1.0;  // on the strip's forces: the slipstream factor w_kk inside a propeller's slipstream, else 1
 };
 AirframeAero theodorsenStripAero(std::vector<TheodorsenStrip> strips, double ref_length, double rho);
 
