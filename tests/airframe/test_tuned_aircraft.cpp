@@ -341,3 +341,35 @@ TEST(TunedAircraft, BadStripLineExitsTwoNamingTheKey) {
         EXPECT_FALSE(fs::exists(dir / "x" / "modal-nastran.yaml"));
     }
 }
+
+// The chapter-5 BTF study (study-tuned-btf.yaml, quick variant) switched to strips by the airframe's one key
+// `aero_file`, with the slipstream factor on the HR analysis (hr_slipstream): the study exports the strips, its HR
+// model carries the slipstreams, and they act (w_kk = 1.056 on the wing strips behind the propellers: V_F moves,
+// by less than 2 %, against `whirl flutter` on the study's own export without them).
+TEST(TunedAircraft, TunedBtfStudySwitchesToStripsByTheAeroFileAndTakesTheSlipstream) {
+    TempDir tmp;
+    airframeWithAero("tuned-btf.yaml", tmp.path(), kDir + "aero-strips.yaml");
+    std::string st = readFile(kDir + "study-tuned-btf.yaml");
+    const std::string prop = "propeller_file: ../propeller.yaml", th = "  thesis_hr_modes:";
+    ASSERT_NE(st.find(prop), std::string::npos);
+    st.replace(st.find(prop), prop.size(), "propeller_file: " + kSource + "/models/propeller.yaml");
+    ASSERT_NE(st.find(th), std::string::npos);
+    st.replace(st.find(th), th.size(), "  hr_slipstream: true\n" + th);
+    writeFile(tmp.path() / "study.yaml", st);
+    const auto r = runWhirl({"run", (tmp.path() / "study.yaml").string(), "--quick", "--out", (tmp.path() / "run").string()}, tmp.path());
+    ASSERT_EQ(r.code, 0) << r;
+    const fs::path run = tmp.path() / "run";
+    EXPECT_NE(readFile(run / "models" / "hr.yaml").find("slipstreams:"), std::string::npos);
+    const json hr = json::parse(readFile(run / "flutter" / "hr" / "flutter.json"));
+    EXPECT_EQ(hr["airframe_aero"], "theodorsen_strips");
+    const auto on = onsets(hr);
+    ASSERT_EQ(on.size(), 1u) << hr["flutter_points"].dump();
+    const json plain = flutter(run / "structure" / "modal-nastran.yaml", tmp.path() / "plain", "g");
+    const auto on0 = onsets(plain);
+    ASSERT_EQ(on0.size(), 1u);
+    EXPECT_EQ(on[0]["name"], on0[0]["name"]);
+    const double v = on[0]["v_m_s"].get<double>(), v0 = on0[0]["v_m_s"].get<double>();
+    std::printf("  strips, HR: %.2f m/s with the slipstream factor, %.2f m/s without\n", v, v0);
+    EXPECT_GT(std::abs(v - v0), 0.01);
+    EXPECT_LT(std::abs(v - v0), 0.02 * v0);
+}
