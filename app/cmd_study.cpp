@@ -752,6 +752,21 @@ void runStudy(const RunOptions& o) {
                      "lies at or below it). Tables: `flutter_speeds.csv`, `summary.json`; V-g-f per analysis in "
                      "`flutter/<analysis>/`.\n\n",
                      speeds.back());
+    if (thesis_study) {  // which rows agree with the thesis within 5 % (both stable: agree; one stable: differ)
+        std::vector<std::string> agree, differ;
+        for (const auto& a : an) {
+            if (!a.thesis) continue;
+            const bool ts = !std::isfinite(*a.thesis), os = !std::isfinite(a.v_f);
+            if (ts && os) agree.push_back(a.label + " (both stable)");
+            else if (ts || os) differ.push_back(fmt::format("{} ({} vs thesis {})", a.label, fmtV(a.v_f), fmtV(*a.thesis)));
+            else if (std::abs(a.v_f / *a.thesis - 1) <= 0.05) agree.push_back(fmt::format("{} ({:+.1f} %)", a.label, 100 * (a.v_f / *a.thesis - 1)));
+            else differ.push_back(fmt::format("{} ({:+.1f} %)", a.label, 100 * (a.v_f / *a.thesis - 1)));
+        }
+        if (!agree.empty() || !differ.empty())
+            r << fmt::format("Within 5 % of the thesis: {}. Not within 5 %: {}. The discussion below takes up the differences.\n\n",
+                             agree.empty() ? "none" : fmt::format("{}", fmt::join(agree, "; ")),
+                             differ.empty() ? "none" : fmt::format("{}", fmt::join(differ, "; ")));
+    }
     if (!st.modes.empty()) {
         r << "## Flutter speed per mode" << (thesis_study ? " (thesis Tables 5.1 and 5.2 form)" : "") << "\n\n"
           << "| analysis | mode | V_F (m/s) | f_F (Hz) | whirl | MACX vs HR at V_D | thesis V_F (m/s) | ours / thesis |\n"

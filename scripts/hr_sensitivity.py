@@ -3,7 +3,7 @@
 
     /usr/bin/python3 scripts/hr_sensitivity.py [--whirl build/app/whirl] [--out docs/table.md] [--json]
 
-Calibration record for issue 6 (docs/calibration.md). The thesis gives no blade geometry, so the
+Calibration record of the reference blade (docs/calibration.md). The thesis gives no blade geometry, so the
 planform of models/propeller.yaml is a design choice; this script measures how the HR flutter speed
 of models/2dof.yaml (thesis: 138.22 m/s) moves when one parameter at a time is changed:
 

@@ -497,6 +497,18 @@ TEST(Run, LiftLagPairsStandBesideTheThesis) {
                               p0),
                   std::string::npos)
             << report.substr(p0, 2000);
+    // the flutter-speed table says which rows agree with the thesis within 5 %
+    const std::size_t w0 = report.find("Within 5 % of the thesis: "), w1 = report.find("Not within 5 %: ", w0);
+    ASSERT_NE(w0, std::string::npos) << report.substr(0, 3000);
+    ASSERT_NE(w1, std::string::npos);
+    const std::string within = report.substr(w0, w1 - w0), outside = report.substr(w1, report.find('\n', w1) - w1);
+    for (const auto& [label, v] : {std::pair<std::string, double>{"TM rigid (", q}, {"TM rigid, Wagner (", w}}) {
+        const bool in = std::abs(v / th - 1) <= 0.05;
+        EXPECT_EQ(within.find(label) != std::string::npos, in) << label << " " << v << ": " << within;
+        EXPECT_EQ(outside.find(label) != std::string::npos, !in) << label << " " << v << ": " << outside;
+        EXPECT_NE((in ? within : outside).find(fmt::format("{}{:+.1f} %)", label, 100 * (v / th - 1))), std::string::npos)
+            << (in ? within : outside);
+    }
     EXPECT_NE(report.find("Nearer the thesis: the " + std::string(nearer == "quasi-steady" ? "quasi-steady strips in 1 of 1 rows"
                                                                                             : "quasi-steady strips in 0 of 1 rows"),
                           p0),
