@@ -7,14 +7,8 @@
 # Usage: plot_modeshape_test.sh WHIRL SOURCE_DIR OUT_DIR
 set -u
 whirl=$1 src=$2 out=$3
-py=/usr/bin/python3
-if ! [ -x "$py" ] || ! "$py" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
-    echo "SKIP: $py lacks matplotlib/numpy (Debian package python3-matplotlib)"
-    exit 77
-fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/whirl-shape-XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-export MPLCONFIGDIR="$work/mpl"
+. "$src/tests/plot_prelude.sh"
+plot_prelude shape matplotlib numpy
 mkdir -p "$out"
 "$whirl" modes "$src/models/aircraft/tuned-wf.yaml" --out "$work/wf" >"$work/m.log" 2>&1 || { echo "FAIL: whirl modes"; cat "$work/m.log"; exit 1; }
 "$whirl" flutter "$work/wf/modal-nastran.yaml" --v-range 28:198:86 --out "$work/fl" >"$work/f.log" 2>&1 || {

@@ -5,14 +5,8 @@
 # Usage: plot_campbell_test.sh WHIRL SOURCE_DIR OUT_PNG
 set -u
 whirl=$1 src=$2 png=$3
-py=/usr/bin/python3
-if ! [ -x "$py" ] || ! "$py" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
-    echo "SKIP: $py lacks matplotlib/numpy (Debian package python3-matplotlib)"
-    exit 77
-fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/whirl-campbell-XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-export MPLCONFIGDIR="$work/mpl"
+. "$src/tests/plot_prelude.sh"
+plot_prelude campbell matplotlib numpy
 "$whirl" modes "$src/models/propeller.yaml" --omega 0,28.57,57.14,85.71,114.29,142.86,171.43,200 \
     --modes 6 --json >"$work/campbell.json" 2>"$work/whirl.log" || {
     echo "FAIL: whirl modes exited $?"; cat "$work/whirl.log"; exit 1; }

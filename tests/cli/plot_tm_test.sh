@@ -8,19 +8,10 @@
 # Usage: test_plot_tm.sh WHIRL SOURCE_DIR OUT_PNG
 set -u
 whirl=$1 src=$2 png=$3
-py=/usr/bin/python3
 script="$src/scripts/plot_tm.py"
-if ! [ -x "$py" ] || ! "$py" -c 'import matplotlib, numpy, h5py' >/dev/null 2>&1; then
-    echo "SKIP: $py lacks matplotlib/numpy/h5py (Debian packages python3-matplotlib python3-numpy python3-h5py)"
-    exit 77
-fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/whirl-plot-tm-XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-export MPLCONFIGDIR="$work/mpl"
+. "$src/tests/plot_prelude.sh"
+plot_prelude plot-tm matplotlib numpy h5py
 
-is_png() {
-    [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]
-}
 
 "$whirl" identify "$src/models/propeller.yaml" --pitch 40 --v 100,142 --blades rigid \
     --record-widths 20 --out "$work/rigid.h5" 2>"$work/whirl.log" || {

@@ -5,14 +5,8 @@
 # Usage: plot_aero_test.sh WHIRL SOURCE_DIR OUT_DIR
 set -u
 whirl=$1 src=$2 out=$3
-py=/usr/bin/python3
-if ! [ -x "$py" ] || ! "$py" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
-    echo "SKIP: $py lacks matplotlib/numpy (Debian package python3-matplotlib)"
-    exit 77
-fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/whirl-plot-XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-export MPLCONFIGDIR="$work/mpl"
+. "$src/tests/plot_prelude.sh"
+plot_prelude plot matplotlib numpy
 mkdir -p "$out"
 cp "$src/models/dlm-wing.yaml" "$work/" || exit 1
 "$whirl" aero "$work/dlm-wing.yaml" --out "$work/a" >"$work/a.log" 2>&1 || { echo "FAIL: whirl aero"; cat "$work/a.log"; exit 1; }

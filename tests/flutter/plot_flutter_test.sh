@@ -5,14 +5,8 @@
 # Usage: plot_flutter_test.sh WHIRL SOURCE_DIR OUT_DIR
 set -u
 whirl=$1 src=$2 out=$3
-py=/usr/bin/python3
-if ! [ -x "$py" ] || ! "$py" -c 'import matplotlib, numpy' >/dev/null 2>&1; then
-    echo "SKIP: $py lacks matplotlib/numpy (Debian package python3-matplotlib)"
-    exit 77
-fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/whirl-plot-XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-export MPLCONFIGDIR="$work/mpl"
+. "$src/tests/plot_prelude.sh"
+plot_prelude plot matplotlib numpy
 mkdir -p "$out"
 "$whirl" flutter "$src/models/2dof.yaml" --out "$work/f" >"$work/f.log" 2>&1 || { echo "FAIL: whirl flutter"; cat "$work/f.log"; exit 1; }
 "$whirl" map "$src/models/2dof.yaml" --v 130 --grid "k_theta=3e4:2.5e5:9,k_psi=3e4:2.5e5:9" --out "$work/m" >"$work/m.log" 2>&1 || {
