@@ -33,12 +33,16 @@ tar xf "simbody_${upstream}.orig.tar.xz"
 src=$(find . -maxdepth 1 -type d -name 'simbody-*' | head -1)
 tar xf "simbody_${version}.debian.tar.xz" -C "$src"
 (cd "$src" && while read -r p; do [ -n "$p" ] && patch -p1 -s < "debian/patches/$p"; done < debian/patches/series)
-cmake -S "$src" -B "$src/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
+log="$prefix.build.log"   # the Simbody build's output (compiler warnings of Simbody's own sources included)
+mkdir -p "$(dirname "$prefix")"
+run() { "$@" >>"$log" 2>&1 || { echo "build_simbody_ndebug.sh: '$*' failed; the end of $log:" >&2; tail -20 "$log" >&2; exit 1; }; }
+: >"$log"
+run cmake -S "$src" -B "$src/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
     -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF -DSIMBODY_VISUALIZER_INSTALL_DIR="$prefix/libexec" \
-    -DBUILD_TESTING=OFF -DBUILD_STATIC_LIBRARIES=OFF >/dev/null
+    -DBUILD_TESTING=OFF -DBUILD_STATIC_LIBRARIES=OFF
 grep -q -- '-DNDEBUG' "$src/build/CMakeCache.txt" || { echo "build_simbody_ndebug.sh: Simbody's Release flags lack -DNDEBUG" >&2; exit 1; }
-cmake --build "$src/build" -j"$(nproc)" >/dev/null
-cmake --install "$src/build" >/dev/null
+run cmake --build "$src/build" -j"$(nproc)"
+run cmake --install "$src/build"
 echo "Simbody $version with NDEBUG installed in $prefix"
 cfg=$(find "$prefix" -name SimbodyConfig.cmake | head -1)
 cmake -S "$here" -B "$wbuild" -DCMAKE_BUILD_TYPE=Release -DWHIRL_SIMBODY_NDEBUG=ON -DSimbody_DIR="$(dirname "$cfg")" >/dev/null
