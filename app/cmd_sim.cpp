@@ -81,7 +81,7 @@ void addCommon(CLI::App* c, Common& o, bool trim_required) {
     c->add_option("--modes", o.modes, "Blade modes of the modal blade")->check(CLI::Range(1, 30));
     c->add_option("--inflow", o.inflow, "Axial inflow: none (thesis strips) | momentum (annulus BEM, frozen in the time runs)");
     c->add_option("--accuracy", o.accuracy, "RK-Merson integration accuracy")->check(CLI::Range(1e-14, 1e-2));
-    c->add_option("--step", o.step, "Integrator stepping: free (error-controlled steps) | capped (steps capped at the output interval)");
+    c->add_option("--step", o.step, "Integrator stepping: free (RK-Merson, error-controlled steps) | capped (RK-Merson, steps capped at the output interval) | bdf (SUNDIALS CVODE BDF; rigid and modal blades)");
     o.rho_opt = c->add_option("--rho", o.rho, "Air density (kg/m^3); default: operating.rho of the file");
     c->add_flag("--json", o.json, "JSON summary on stdout");
 }
@@ -208,7 +208,7 @@ void runSimulate(const Common& o, double v, const std::string& motion, double t_
                        "inflow: {}\n",
                        toString(set.blades), set.blades == BladeModel::Rigid ? 0 : set.n_modes, v, set.rho,
                        set.pitch_075 * kRadToDeg, o.trim.empty() ? "none" : o.trim, toString(set.inflow));
-    csv << "# hub motion: " << (motion.empty() ? "none" : motion) << "; integrator: RK-Merson, accuracy " << set.accuracy << ", " << toString(set.step) << " steps\n";
+    csv << "# hub motion: " << (motion.empty() ? "none" : motion) << "; integrator: " << (set.step == StepPolicy::Bdf ? "CVODE BDF" : "RK-Merson") << ", accuracy " << set.accuracy << ", " << toString(set.step) << " steps\n";
     csv << "# frame: loads by the propeller on the hub (carrier frame, P), moments about the hub centre; rotation "
         << toString(p.rotation) << "\n";
     csv << "t,Fx,Fy,Fz,Mx,My,Mz,tip_flap,tip_lag,tip_torsion\n";

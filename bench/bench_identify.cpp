@@ -7,7 +7,8 @@
 //   * a full modal TM set of one configuration: 25 speeds 0.2..1.4 V_D, windmilling trim, reference + y + theta
 //     pulse runs per speed (identify::runSweep into a fresh folder), with --jobs 1 and --jobs 2 (the old settings
 //     with --jobs 2 only: a minute more);
-// and the ratios. Goals: a pulse run >= 10x real time, the full set < 10 s on 2 cores, speed-up 1 -> 2 jobs >= 1.8.
+// and the ratios; and the same with the implicit BDF stepping (SUNDIALS CVODE, StepPolicy::Bdf, accuracy 1e-4).
+// Goals: a pulse run >= 10x real time, the full set < 10 s on 2 cores, speed-up 1 -> 2 jobs >= 1.8.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -32,8 +33,9 @@ std::map<std::string, double>& wall() {
     return m;
 }
 
-// old = the settings before free stepping
-identify::ConfigSpec modalSet(bool old = false, int n_modes = 3) {
+// variant: 0 the identification's settings (free RK-Merson steps), 1 the settings before free stepping, 2 BDF steps
+identify::ConfigSpec modalSet(int variant = 0, int n_modes = 3) {
+    const bool old = variant == 1;
     identify::ConfigSpec c;
     c.name = "bench_modal";
     c.prop = reference();
@@ -45,18 +47,19 @@ identify::ConfigSpec modalSet(bool old = false, int n_modes = 3) {
         c.set.sim.step = sim::StepPolicy::Capped;
         c.set.sim.accuracy = 1e-6;
     }
+    if (variant == 2) c.set.sim.step = sim::StepPolicy::Bdf;
     c.trim = "windmill";
     c.linearity = identify::LinearityCheck::None;
     for (int i = 0; i <= 24; ++i) c.v.push_back((0.2 + 0.05 * i) * c.prop.operating.v_dive);
     return c;
 }
 
-std::string policy(bool old) { return old ? "old" : "new"; }
+std::string policy(int variant) { return variant == 1 ? "old" : variant == 2 ? "bdf" : "new"; }
 
-// args: n_modes, old (1: capped steps at accuracy 1e-6)
+// args: n_modes, variant (0: free steps, 1: capped steps at accuracy 1e-6, 2: BDF)
 void BM_ModalPulseRun(benchmark::State& st) {
     const int n_modes = static_cast<int>(st.range(0));
-    const bool old = st.range(1) != 0;
+    const int old = static_cast<int>(st.range(1));
     const identify::ConfigSpec c = modalSet(old, n_modes);
     sim::SimSettings s = c.set.sim;
     s.threads = 1;
@@ -82,10 +85,10 @@ void BM_ModalPulseRun(benchmark::State& st) {
     wall()["pulse" + std::to_string(n_modes) + policy(old)] = cpu / n;
 }
 
-// args: jobs, old
+// args: jobs, variant
 void BM_FullModalTmSet(benchmark::State& st) {
     const int jobs = static_cast<int>(st.range(0));
-    const bool old = st.range(1) != 0;
+    const int old = static_cast<int>(st.range(1));
     const std::string dir =
         (std::filesystem::temp_directory_path() / ("whirl-bench-identify-" + std::to_string(jobs) + policy(old))).string();
     double w = 0;
@@ -106,8 +109,8 @@ void BM_FullModalTmSet(benchmark::State& st) {
 }
 }  // namespace
 
-BENCHMARK(BM_ModalPulseRun)->Args({3, 1})->Args({3, 0})->Args({6, 1})->Args({6, 0})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_FullModalTmSet)->Args({1, 0})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ModalPulseRun)->Args({3, 1})->Args({3, 0})->Args({3, 2})->Args({6, 1})->Args({6, 0})->Args({6, 2})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_FullModalTmSet)->Args({1, 0})->Args({2, 0})->Args({2, 1})->Args({1, 2})->Args({2, 2})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
@@ -121,6 +124,11 @@ int main(int argc, char** argv) {
             std::printf("modal pulse run, %d modes, one core (%.2f s simulated): old %.3f s CPU (%.1fx real time), new %.3f s CPU "
                         "(%.1fx real time; goal >= 10x), new/old speed-up %.2f\n",
                         n, T, a, T / a, b, T / b, a / b);
+            if (m.count("pulse" + std::to_string(n) + "bdf")) {
+                const double c = m["pulse" + std::to_string(n) + "bdf"];
+                std::printf("modal pulse run, %d modes, one core, BDF steps: %.3f s CPU (%.1fx real time), BDF/free speed-up %.2f\n", n, c,
+                            T / c, b / c);
+            }
         }
     if (m.count("jobs1new") && m.count("jobs2new")) {
         std::printf("full modal TM set (25 V x 3 runs), new: jobs 1 %.1f s, jobs 2 %.1f s wall (goal < 10 s), speed-up %.2f (goal >= 1.8)",
@@ -128,6 +136,9 @@ int main(int argc, char** argv) {
         if (m.count("jobs2old")) std::printf("; old jobs 2 %.1f s, old/new %.2f", m["jobs2old"], m["jobs2old"] / m["jobs2new"]);
         std::printf("\n");
     }
+    if (m.count("jobs1bdf") && m.count("jobs2bdf") && m.count("jobs2new"))
+        std::printf("full modal TM set, BDF steps: jobs 1 %.1f s, jobs 2 %.1f s wall, speed-up %.2f; free/BDF at jobs 2 %.2f\n",
+                    m["jobs1bdf"], m["jobs2bdf"], m["jobs1bdf"] / m["jobs2bdf"], m["jobs2new"] / m["jobs2bdf"]);
     benchmark::Shutdown();
     return 0;
 }

@@ -17,7 +17,7 @@ target_include_directories(whirl_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_sim PUBLIC whirl_common Eigen3::Eigen
   # SUNDIALS before Simbody: libSimTKmath exports an old, incompatible copy of SUNDIALS' N_Vector
   # functions (N_VNew_Serial, ...); the library loaded first wins the dynamic symbol lookup.
-  PRIVATE SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  PRIVATE SUNDIALS::kinsol_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared ${Simbody_LIBRARIES} Threads::Threads)
 target_include_directories(whirl_sim PRIVATE ${Simbody_INCLUDE_DIR})
 

@@ -169,6 +169,20 @@ TEST(TmRegression, CappedStepsReproduceTheReference) {
     compare(capped(cases().front()), identified(capped(cases().front())), ref, 1e-12);
 }
 
+// The implicit BDF stepping (SUNDIALS CVODE, StepPolicy::Bdf) at the identification's default accuracy: the same
+// TMs within 1e-4 of each column's maximum, for the modal cases (chain blades: not implemented, refused).
+TEST(TmRegression, BdfStepsReproduceTheReferenceTm) {
+    const auto ref = readReference();
+    for (Case c : cases()) {
+        c.set.sim.step = sim::StepPolicy::Bdf;
+        if (c.set.sim.blades == sim::BladeModel::Chain) {
+            EXPECT_THROW(identified(c), std::exception) << c.name;
+            continue;
+        }
+        compare(c, identified(c), ref, 1e-4);
+    }
+}
+
 int main(int argc, char** argv) {
     for (int a = 1; a + 1 < argc; ++a)
         if (std::strcmp(argv[a], "--write-reference") == 0) {

@@ -15,6 +15,10 @@
 #include <thread>
 
 #include <Simbody.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -26,11 +30,12 @@ namespace whirl::sim {
 
 const char* toString(BladeModel b) { return b == BladeModel::Rigid ? "rigid" : b == BladeModel::Modal ? "modal" : "chain"; }
 const char* toString(Inflow i) { return i == Inflow::Momentum ? "momentum" : "none"; }
-const char* toString(StepPolicy p) { return p == StepPolicy::Free ? "free" : "capped"; }
+const char* toString(StepPolicy p) { return p == StepPolicy::Free ? "free" : p == StepPolicy::Bdf ? "bdf" : "capped"; }
 StepPolicy parseStepPolicy(const std::string& s) {
     if (s == "free") return StepPolicy::Free;
     if (s == "capped") return StepPolicy::Capped;
-    throw InputError("command line", 0, "--step", "must be one of free|capped", s);
+    if (s == "bdf") return StepPolicy::Bdf;
+    throw InputError("command line", 0, "--step", "must be one of free|capped|bdf", s);
 }
 Inflow parseInflow(const std::string& s) {
     if (s == "none") return Inflow::None;
@@ -458,6 +463,69 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
     return avg;
 }
 
+namespace {
+// CVODE (SUNDIALS 6) on the Z states of a System whose q and u are all prescribed (StepPolicy::Bdf).
+struct CvodeRun {
+    SUNContext ctx = nullptr;
+    void* mem = nullptr;
+    N_Vector y = nullptr;
+    SUNMatrix A = nullptr;
+    SUNLinearSolver ls = nullptr;
+    const MultibodySystem* system = nullptr;
+    State* s = nullptr;
+    std::string error;  // an exception thrown inside the right-hand side
+    ~CvodeRun() {
+        if (ls) SUNLinSolFree(ls);
+        if (A) SUNMatDestroy(A);
+        if (y) N_VDestroy(y);
+        if (mem) CVodeFree(&mem);
+        if (ctx) SUNContext_Free(&ctx);
+    }
+    // the state at time t with the Z values of v, prescribed and realized to Acceleration
+    void load(double t, N_Vector v) const {
+        s->setTime(t);
+        Vector& z = s->updZ();
+        const sunrealtype* d = N_VGetArrayPointer(v);
+        for (int k = 0; k < z.size(); ++k) z[k] = d[k];
+        system->prescribe(*s);
+        system->realize(*s, Stage::Acceleration);
+    }
+    static int rhs(sunrealtype t, N_Vector v, N_Vector vdot, void* user) {
+        auto* r = static_cast<CvodeRun*>(user);
+        try {
+            r->load(t, v);
+            const Vector& zd = r->s->getZDot();
+            sunrealtype* o = N_VGetArrayPointer(vdot);
+            for (int k = 0; k < zd.size(); ++k) o[k] = zd[k];
+            return 0;
+        } catch (const std::exception& e) {
+            r->error = e.what();
+            return -1;
+        }
+    }
+    void check(int flag, const char* what) const {
+        if (flag < 0)
+            throw Error(fmt::format("CVODE (BDF) {} failed (flag {}){}", what, flag, error.empty() ? "" : ": " + error));
+    }
+    void init(double t0, double accuracy) {
+        const int nz = s->getNZ();
+        if (SUNContext_Create(nullptr, &ctx) != 0) throw Error("CVODE: cannot create SUNContext");
+        y = N_VNew_Serial(nz, ctx);
+        sunrealtype* d = N_VGetArrayPointer(y);
+        for (int k = 0; k < nz; ++k) d[k] = s->getZ()[k];
+        mem = CVodeCreate(CV_BDF, ctx);
+        if (!mem) throw Error("CVODE: cannot create the integrator");
+        check(CVodeInit(mem, rhs, t0, y), "initialisation");
+        check(CVodeSetUserData(mem, this), "user data");
+        check(CVodeSStolerances(mem, accuracy, accuracy), "tolerances");
+        A = SUNDenseMatrix(nz, nz, ctx);
+        ls = SUNLinSol_Dense(y, A, ctx);
+        check(CVodeSetLinearSolver(mem, ls, A), "linear solver");
+        check(CVodeSetMaxNumSteps(mem, 10000000), "step limit");
+    }
+};
+}  // namespace
+
 std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion, double t_end, double dt_out,
                                                          double t_first, SimulationStats* stats) const {
     const Impl& m = *impl_;
@@ -495,6 +563,54 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                     b.system.realize(b.state, Stage::Acceleration);
                     sample(b.state, i);
                 }
+                return;
+            }
+            if (m.set.step == StepPolicy::Bdf) {
+                if (cd) throw Error("the step policy bdf (--step bdf, SUNDIALS CVODE) is implemented for rigid and modal blades, not for chain blades");
+                const std::vector<double>& br = motion.breaks;
+                const double t_last = t_first + (ns - 1) * dt_out, eps = 1e-14 * std::max(1.0, t_last);
+                std::size_t piece = 0;
+                while (piece < br.size() && br[piece] <= b.state.getTime()) ++piece;
+                b.setPiece(static_cast<int>(piece));
+                State sc = b.state;
+                CvodeRun cv;
+                cv.system = &b.system;
+                cv.s = &sc;
+                cv.init(b.state.getTime(), m.set.accuracy);
+                N_Vector yout = N_VClone(cv.y);
+                double t = b.state.getTime();
+                long samples = 0;
+                int i = 0;
+                while (i < ns) {
+                    const double limit = piece < br.size() ? std::min(br[piece], t_last) : t_last;
+                    cv.check(CVodeSetStopTime(cv.mem, limit), "stop time");
+                    // the samples before the break from this piece (the one at the break starts the next piece),
+                    // up to and including the last sample at the end
+                    const bool end = limit >= t_last - eps;
+                    for (; i < ns && (t_first + i * dt_out < limit - eps || (end && t_first + i * dt_out <= limit + eps)); ++i) {
+                        const double ti = std::min(t_first + i * dt_out, limit);
+                        if (ti > t + eps) cv.check(CVode(cv.mem, ti, yout, &t, CV_NORMAL), "step");
+                        else cv.check(CVodeGetDky(cv.mem, ti, 0, yout), "interpolation");
+                        cv.load(ti, yout);
+                        sample(sc, i);
+                        ++samples;
+                    }
+                    if (i == ns) break;
+                    if (t < limit - eps) cv.check(CVode(cv.mem, limit, yout, &t, CV_NORMAL), "step to a break");
+                    ++piece;  // the next smooth piece of the motion starts afresh at the break
+                    b.setPiece(static_cast<int>(piece));
+                    cv.check(CVodeReInit(cv.mem, t, yout), "restart at a break");
+                }
+                long nst = 0, nfe = 0, nfels = 0, netf = 0;
+                CVodeGetNumSteps(cv.mem, &nst);
+                CVodeGetNumRhsEvals(cv.mem, &nfe);
+                CVodeGetNumLinRhsEvals(cv.mem, &nfels);
+                CVodeGetNumErrTestFails(cv.mem, &netf);
+                N_VDestroy(yout);
+                std::lock_guard<std::mutex> lock(stats_mutex);
+                acc_stats.steps += nst;
+                acc_stats.attempts += nst + netf;
+                acc_stats.realizations += nfe + nfels + samples;
                 return;
             }
             RungeKuttaMersonIntegrator integ(b.system);

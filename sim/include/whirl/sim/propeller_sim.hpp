@@ -73,8 +73,13 @@ Inflow parseInflow(const std::string& s);  // throws InputError (key --inflow)
 //           (HubMotion::breaks); the loads at the output times from the integrator's interpolated states.
 //   Capped: the step capped at the output interval and a stop at every output time (Whirl's integration
 //           before the free stepping; several times slower, kept for the benchmarks' comparison).
-enum class StepPolicy { Free, Capped };
-const char* toString(StepPolicy p);         // "free" | "capped"
+//   Bdf:    instead of RK-Merson, SUNDIALS CVODE's BDF method (variable order 1-5, Newton with a dense
+//           finite-difference Jacobian) on the blade states (the modal coordinates and lag states; the hub motion
+//           is prescribed), relative and absolute tolerance = accuracy on the scaled states, exact stops at the
+//           breaks, the loads at the output times from CVODE's interpolant. Implicit: its step is not limited by
+//           the stability of the highest blade mode. Rigid and modal blades (chain blades: whirl::Error).
+enum class StepPolicy { Free, Capped, Bdf };
+const char* toString(StepPolicy p);         // "free" | "capped" | "bdf"
 StepPolicy parseStepPolicy(const std::string& s);  // throws InputError (key --step)
 
 struct SimSettings {
