@@ -376,8 +376,9 @@ std::string exportAirframeStructure(const std::string& file, const std::string& 
     const AirframeAnalysis a = analyseAirframe(file, std::nullopt);
     std::filesystem::create_directories(dir);
     const airframe::ExportedFiles f = airframe::exportModalModel(a.af, a.modes, a.info, dir, dir);
-    // the NASTRAN-format model carries the airframe aerodynamics (its splines name the GRID IDs) when the airframe has any
-    const bool aero = !f.nastran_yaml.empty() && schema::loadYamlFile(f.nastran_yaml)["aero"].IsDefined();
+    // the NASTRAN-format model carries the airframe aerodynamics (its splines and strip lines name the GRID IDs) when
+    // the airframe file names an aero_file (checked to hold an `aero:` map when the file was read)
+    const bool aero = !f.nastran_yaml.empty() && !a.af.aero_file.empty();
     const std::string& modal = aero ? f.nastran_yaml : f.modal_yaml;
     spdlog::info("{}: modal model of the airframe exported to {} ({} modes{})", file, modal, a.info.size(),
                  aero ? ", with its airframe aerodynamics" : "");
