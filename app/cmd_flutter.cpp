@@ -516,52 +516,46 @@ ordered_json analyseMap(const std::string& file, double V, const std::string& gr
 
 // ---- whirl macx ----
 // MACX (Vacher et al. 2010) between the modes of two analyses at one airspeed, e.g. HR vs TM.
-namespace {
-struct MacxPair {
-    ModalModelFile ma, mb;
-    FlutterResult ra, rb;
-};
-
-MacxPair solvePair(const std::string& fa, const std::string& fb, double V, const std::string& method_s, const std::string& opt) {
-    MacxPair p{loadModalModelFile(fa, resolver()), loadModalModelFile(fb, resolver()), {}, {}};
-    if (p.ma.model.size() != p.mb.model.size())
-        throw InputError(fb, 0, "structure.n_modes", "both models need the same number of modes",
-                         fmt::format("{} vs {}", p.ma.model.size(), p.mb.model.size()));
+ModesAt solveModesAt(const std::string& file, double V, const std::string& method_s, const std::string& opt) {
+    ModesAt m{file, loadModalModelFile(file, resolver()), {}};
     if (!(V > 0)) throw InputError("command line", 0, opt, "airspeed must be > 0", fmt::format("{:g}", V));
-    checkSpeeds(p.ma, {V}, opt);
-    checkSpeeds(p.mb, {V}, opt);
-    SolverOptions oa, ob;
-    oa.method = method_s.empty() ? p.ma.method : (method_s == "pk" ? Method::PK : Method::GMethod);
-    ob.method = method_s.empty() ? p.mb.method : (method_s == "pk" ? Method::PK : Method::GMethod);
+    checkSpeeds(m.model, {V}, opt);
+    SolverOptions o;
+    o.method = method_s.empty() ? m.model.method : (method_s == "pk" ? Method::PK : Method::GMethod);
     // one speed: the modes are what is asked for, not flutter points ("unstable at the first speed" is no news)
-    oa.find_flutter_points = ob.find_flutter_points = false;
-    p.ra = solveFlutter(p.ma.model, {V}, oa);
-    p.rb = solveFlutter(p.mb.model, {V}, ob);
-    return p;
+    o.find_flutter_points = false;
+    m.result = solveFlutter(m.model.model, {V}, o);
+    return m;
 }
 
+namespace {
+void requireSameSize(const ModesAt& a, const ModesAt& b) {
+    if (a.model.model.size() != b.model.model.size())
+        throw InputError(b.file, 0, "structure.n_modes", "both models need the same number of modes",
+                         fmt::format("{} vs {}", a.model.model.size(), b.model.model.size()));
+}
 }  // namespace
 
-std::vector<double> macxOfModes(const std::string& fa, const std::string& fb, double V, const std::string& method,
-                                const std::vector<int>& modes) {
-    const MacxPair p = solvePair(fa, fb, V, method, "V_D");
+std::vector<double> macxOfModes(const ModesAt& pa, const ModesAt& pb, const std::vector<int>& modes) {
+    requireSameSize(pa, pb);
     std::vector<double> out;
     for (int m : modes) {
         const ModeBranch *a = nullptr, *b = nullptr;
-        for (const auto& br : p.ra.modes)
+        for (const auto& br : pa.result.modes)
             if (br.index + 1 == m) a = &br;
-        for (const auto& br : p.rb.modes)
+        for (const auto& br : pb.result.modes)
             if (br.index + 1 == m) b = &br;
-        if (!a || !b) throw InputError(fa, 0, "modes", fmt::format("the model has no mode {}", m), fmt::format("{}", m));
+        if (!a || !b) throw InputError(pa.file, 0, "modes", fmt::format("the model has no mode {}", m), fmt::format("{}", m));
         out.push_back(macx(a->points.front().shape, b->points.front().shape));
     }
     return out;
 }
 
 void runMacx(const std::string& fa, const std::string& fb, double V, const std::string& method_s, bool json) {
-    const MacxPair p = solvePair(fa, fb, V, method_s, "--v");
-    const ModalModelFile &ma = p.ma, &mb = p.mb;
-    const FlutterResult &ra = p.ra, &rb = p.rb;
+    const ModesAt pa = solveModesAt(fa, V, method_s, "--v"), pb = solveModesAt(fb, V, method_s, "--v");
+    requireSameSize(pa, pb);
+    const ModalModelFile &ma = pa.model, &mb = pb.model;
+    const FlutterResult &ra = pa.result, &rb = pb.result;
     std::vector<VecXc> sa, sb;
     ordered_json ja = ordered_json::array(), jb = ordered_json::array();
     for (const auto& br : ra.modes) {

@@ -583,6 +583,11 @@ void runStudy(const RunOptions& o) {
         an.push_back(a);
     }
     const Analysis* hr_an = nullptr;
+    std::optional<ModesAt> hr_modes;  // HR's modes at V_D, solved once for the MACX of every TM analysis
+    auto hrModesAtVd = [&]() -> const ModesAt& {
+        if (!hr_modes) hr_modes = solveModesAt(hr_an->model, prop.operating.v_dive, st.method, "V_D");
+        return *hr_modes;
+    };
     for (auto& a : an) {
         const std::string d = dir + "/flutter/" + a.name;
         fs::create_directories(dir + "/models");
@@ -591,7 +596,7 @@ void runStudy(const RunOptions& o) {
         writeModel(st, a.model, tmf, rho, speeds, dir, a.mask, a.slipstream);
         if (a.name == "hr") hr_an = &a;
         else if (hr_an && !st.modes.empty())  // the thesis' MACX of each tabulated mode against HR at V_D (Table 5.1)
-            a.macx_hr = macxOfModes(hr_an->model, a.model, prop.operating.v_dive, st.method, st.modes);
+            a.macx_hr = macxOfModes(hrModesAtVd(), solveModesAt(a.model, prop.operating.v_dive, st.method, "V_D"), st.modes);
         a.json = analyseFlutter(a.model, st.method, {}, d);
         firstOnset(a);
         spdlog::info("flutter {}: V_F = {}{}", a.name, vfText(a), std::isfinite(a.v_f) ? fmt::format(" m/s, {:.3f} Hz ({})", a.f_f, a.mode) : "");

@@ -48,10 +48,17 @@ nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string
 // checked before they are written: a non-finite value is never written as a JSON null).
 void requireFinite(const nlohmann::ordered_json& j, const std::string& input, const std::string& path = "");
 
-// MACX between mode m of model file fa and mode m of fb at airspeed V, for each m of `modes` (1-based structural
-// mode numbers; the branch that starts from that mode); method "" = each file's own.
-std::vector<double> macxOfModes(const std::string& fa, const std::string& fb, double V, const std::string& method,
-                                const std::vector<int>& modes);
+// The modes of a model file at one airspeed V > 0 (roots and eigenvectors, no flutter-point search); method "" =
+// the file's own. `opt` names the option or key V came from in errors.
+struct ModesAt {
+    std::string file;
+    whirl::flutter::ModalModelFile model;
+    whirl::flutter::FlutterResult result;
+};
+ModesAt solveModesAt(const std::string& file, double V, const std::string& method, const std::string& opt);
+// MACX between mode m of a and mode m of b (solved at the same airspeed), for each m of `modes` (1-based structural
+// mode numbers; the branch that starts from that mode). Solve the reference side once for several comparisons.
+std::vector<double> macxOfModes(const ModesAt& a, const ModesAt& b, const std::vector<int>& modes);
 
 // A `kind: airframe` file's modal model exported into dir as `whirl modes FILE --out DIR` does; returns the
 // path of its modal.yaml, or "" when `file` is not an airframe file.
