@@ -32,7 +32,7 @@ using namespace whirl::sim;
 using namespace whirl::identify;
 
 struct IdentifyOptions {
-    std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one";
+    std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one", method = "pulse";
     SpeedOptions speeds;
     double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
@@ -68,6 +68,7 @@ void runIdentify(const IdentifyOptions& o) {
     } catch (const Error&) {
         throw InputError("command line", 0, "--linearity", "must be none, one or all", o.linearity);
     }
+    set.method = parseTmMethod(o.method);
     set.pulse.f_max = o.f_max;
     set.pulse.amplitude = o.amplitude;
     set.pulse.record_widths = o.widths;
@@ -105,12 +106,14 @@ void runIdentify(const IdentifyOptions& o) {
         ordered_json j;
         j["out"] = o.out;
         j["blades"] = t.blade_variant;
+        j["method"] = toString(set.method);
         j["trim"] = t.trim_law;
         ordered_json pj = ordered_json::array();
         for (const auto& pt : pts)
             pj.push_back({{"v_m_s", pt.v}, {"pitch_075_deg", pt.pitch_075 * kRadToDeg}, {"thrust_n", pt.steady.thrust},
                           {"end_residual", pt.end_residual}, {"mirror_error", num(pt.mirror_error)},
                           {"linearity", num(pt.linearity)}, {"low_frequency_error", num(pt.low_frequency_error)},
+                          {"periodic_remainder", num(pt.periodic_remainder)}, {"linear_states", pt.linear_states},
                           {"blade_alone", {{"computed", pt.blade_alone.computed},
                                            {"stable", pt.blade_alone.stable},
                                            {"kind", pt.blade_alone.kind},
@@ -183,6 +186,9 @@ void registerIdentifyCommands(CLI::App& app) {
         o->pitch_opt = c->add_option("--pitch", o->pitch, "Fixed blade angle at 0.75 R (deg), e.g. in vacuum");
         addSpeedOptions(c, o->speeds);
         c->add_option("--blades", o->blades, "rigid | modal | chain");
+        c->add_option("--method", o->method,
+                      "pulse (the thesis' pulse runs and FFT) | linear (the model linearised about the trim, its transfer "
+                      "function in the frequency domain on the same frequencies; README \"Linear TMs\")");
         c->add_option("--modes", o->modes, "Blade modes (modal)")->check(CLI::Range(1, 30));
         o->k_opt = c->add_option("--k-scale", o->k_scale, "Blade stiffness scale (overrides the file)");
         o->m_opt = c->add_option("--m-scale", o->m_scale, "Blade mass scale (overrides the file)");

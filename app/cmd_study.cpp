@@ -686,7 +686,11 @@ void runStudy(const RunOptions& o) {
                 if (std::isfinite(x)) m = std::isfinite(m) ? std::max(m, x) : x;
             return m;
         };
-        quality.push_back({{"case", sweep[i].name}, {"linearity_max", numOrNull(mx(tms[i].quality_linearity))},
+        // the TM method: the linear method records itself among the TM set's operations (identify/tm_set.cpp)
+        const bool linear = std::any_of(tms[i].operations.begin(), tms[i].operations.end(),
+                                        [](const std::string& op) { return op.rfind("linear method", 0) == 0; });
+        quality.push_back({{"case", sweep[i].name}, {"method", linear ? "linear" : "pulse"},
+                           {"linearity_max", numOrNull(mx(tms[i].quality_linearity))},
                            {"end_residual_max", numOrNull(mx(tms[i].quality_end_residual))},
                            {"low_frequency_error_max", numOrNull(mx(tms[i].quality_low_frequency_error))},
                            {"computed", sweep[i].computed}, {"reused", sweep[i].reused}});
@@ -1025,13 +1029,15 @@ void runStudy(const RunOptions& o) {
         }
     }
     r << "\n" << lag_section;
-    r << "## Identification quality\n\n| TM set | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|\n";
+    r << "## Identification quality\n\n| TM set | method | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|---|\n";
     for (const auto& q : quality) {
         auto f = [&](const char* k) { return q[k].is_null() ? std::string("-") : fmt::format("{:.2e}", q[k].get<double>()); };
-        r << fmt::format("| {} | {} / {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["computed"].get<std::size_t>(),
+        r << fmt::format("| {} | {} | {} / {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["method"].get<std::string>(), q["computed"].get<std::size_t>(),
                          q["reused"].get<std::size_t>(), f("linearity_max"), f("end_residual_max"), f("low_frequency_error_max"));
     }
-    r << "\nLinearity: relative H change of a half-amplitude theta pulse; end residual: response left in the last pulse width "
+    r << "\nMethod: pulse (pulse runs and FFT, the thesis' method) or linear (the model linearised about the trim, its transfer "
+         "function in the frequency domain: no pulse, so no linearity check and no end residual; README \"Linear TMs\"). "
+         "Linearity: relative H change of a half-amplitude theta pulse; end residual: response left in the last pulse width "
          "relative to its peak; low-frequency error: zero-frequency bin against the quasi-static tilt stiffness (rigid blades).\n\n";
     {  // blade-alone instability: a finding of its own, not whirl
         r << "## Blade-alone stability\n\nThe isolated blade (hub held, quasi-steady strips) linearised at each trim, from the "

@@ -61,6 +61,10 @@ const Schema& simulationSchema() {
         s.integer("n_modes", "Blade modes of modal blades (thesis: 3)").def(3.0).atLeast(1).atMost(30);
         s.integer("n_segments", "Segments of chain blades").def(12.0).atLeast(2).atMost(100);
         s.boolean("unsteady_lift", "Jones two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)").def(false);
+        s.choice("tm_method", {"pulse", "linear"},
+                 "How the TMs are computed: pulse (the thesis' pulse runs and FFT) | linear (the model linearised about "
+                 "the trim, its transfer function in the frequency domain on the same frequencies; README \"Linear TMs\")")
+            .def("pulse");
         s.choice("linearity", {"none", "one", "all"},
                  "Half-amplitude theta pulse and the relative H change: at no speed, at the speed nearest V_D, at all")
             .def("one");
@@ -102,6 +106,7 @@ const Schema& caseSchema() {
         s.real("m_scale", "-", "Blade mass scale (propeller polar inertia kept, thesis §3.1.2)").def(1.0).positive();
         s.real("cd_min", "-", "Profile drag coefficient instead of the propeller file's aero.cd_min").nonNegative();
         s.boolean("unsteady_lift", "Jones-Wagner lift lag per strip for this case (default: simulation.unsteady_lift)");
+        s.choice("tm_method", {"pulse", "linear"}, "How this case's TM set is computed (default: simulation.tm_method)");
         s.real("thesis", "m/s", "Thesis flutter speed of this case (for the comparison table; thesis' own studies only)").positive();
         s.boolean("thesis_stable", "The thesis found this case stable up to 1.4 V_D").def(false);
         s.objects("thesis_modes", thesisModeSchema(), "Thesis flutter speeds of single modes (listed in flutter.modes)");
@@ -285,6 +290,7 @@ Study loadStudy(const std::string& path) {
     set.sim.n_modes = sr.integer("n_modes");
     set.sim.n_segments = sr.integer("n_segments");
     set.sim.unsteady_lift = sr.boolean("unsteady_lift");
+    set.method = identify::parseTmMethod(sr.text("tm_method"));
     const identify::LinearityCheck lin = identify::parseLinearityCheck(sr.text("linearity"));
     const std::string trim = r.text("trim");
 
@@ -343,6 +349,7 @@ Study loadStudy(const std::string& path) {
             if (b == "chain" && c.boolean("unsteady_lift")) c.fail("unsteady_lift", "not implemented for chain blades", b);
             cf.set.sim.unsteady_lift = c.boolean("unsteady_lift");
         }
+        if (c.has("tm_method")) cf.set.method = identify::parseTmMethod(c.text("tm_method"));
         if (c.has("n_modes")) {
             if (b != "modal") c.fail("n_modes", "only for modal blades", b);
             cf.set.sim.n_modes = c.integer("n_modes");

@@ -21,6 +21,7 @@ whirl_add_test(test_sim whirl_sim test_propeller_sim.cpp test_trim.cpp test_unst
 whirl_add_test(test_chain whirl_sim TIMEOUT 600 test_chain_blade.cpp)
 whirl_add_test(test_identify whirl_identify test_identify.cpp test_tm_ops.cpp)
 whirl_add_test(test_identify_quality whirl_identify TIMEOUT 900 test_identify_quality.cpp)
+whirl_add_test(test_linear_tm whirl_identify test_linear_tm.cpp)
 # the TM against stored reference TMs of the pre-free-stepping integration (own main: --write-reference FILE)
 add_executable(test_tm_regression test_tm_regression.cpp)
 target_link_libraries(test_tm_regression PRIVATE whirl_identify GTest::gtest)

@@ -183,6 +183,30 @@ TEST(TmRegression, BdfStepsReproduceTheReferenceTm) {
     }
 }
 
+// The linear method (TmMethod::Linear: the Simbody model linearised about the steady state, its transfer function in
+// the frequency domain, no pulse, no integration) against the pulse reference: an independent check of both, within
+// 1e-3 of each column's maximum for every blade model (the pulse's own sampling and amplitude errors are ~2e-4 of it,
+// tests/test_linear_tm.cpp; the chain's 12-width record adds its truncation).
+TEST(TmRegression, LinearMethodReproducesThePulseTm) {
+    const auto ref = readReference();
+    for (Case c : cases()) {
+        c.set.method = TmMethod::Linear;
+        const PointTM p = identifyPoint(whirl::test::referencePropeller(), c.set, kV, kPitch);
+        std::printf("%s: linear TM, %d states, periodic remainder %.2e, harmonic remainder %.2e, A variation %.2e\n", c.name,
+                    p.linear_states, p.periodic_remainder, p.harmonic_remainder, p.a_variation);
+        // the multiblade checks of the linearisation: time-invariant hub loads, coefficients within 2/rev, constant A
+        EXPECT_LT(p.periodic_remainder, 1e-5) << c.name;
+        EXPECT_LT(p.harmonic_remainder, 1e-4) << c.name;
+        EXPECT_LT(p.a_variation, 1e-9) << c.name;
+        Tm t;
+        t.freq = p.freq;
+        for (int j : kCols)
+            for (std::size_t k = 0; k < p.freq.size(); ++k)
+                for (int i = 0; i < 6; ++i) t.col[j].push_back(p.at(k, i, j));
+        compare(c, t, ref, 1e-3);
+    }
+}
+
 int main(int argc, char** argv) {
     for (int a = 1; a + 1 < argc; ++a)
         if (std::strcmp(argv[a], "--write-reference") == 0) {

@@ -122,72 +122,9 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
                      "{:.4g} 1/s at {:.3f} Hz): an instability of the blade itself, not whirl; the pulse response grows and "
                      "this point's TM is not a transfer function of a stable system",
                      v, out.blade_alone.kind, out.blade_alone.max_real_1_s, out.blade_alone.freq_hz);
-    const double dt = ps.dt(), T = ps.width(), t_end = ps.record();
-    const int ns = ps.samples() - 1;  // midpoint samples in [0, record]
-    // samples at the cell midpoints (k + 1/2) dt: off the pulse edges where the acceleration jumps
-    const double t0 = 0.5 * dt;
-    // the runs: reference, one pulse per excited DOF, the half-amplitude theta pulse (linearity)
-    std::vector<int> dofs = set.all_dofs ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{1, 4};
-    if (!set.all_dofs && set.axial) dofs = {0, 1, 3, 4};
-    struct Run {
-        int dof;    // -1: reference
-        double A;
-    };
-    std::vector<Run> runs{{-1, 0.0}};
-    for (int d : dofs) runs.push_back({d, ps.amplitude});
-    if (set.linearity) runs.push_back({4, 0.5 * ps.amplitude});
-    std::vector<std::vector<sim::HubLoadSample>> res(runs.size());
-    // the reference run: chain blades always; modal and rigid blades only when asked (their steady state is exact,
-    // KINSOL: the steady loads change the TM by < 5e-7 of a column's maximum, bench/explore_step; a drift of the
-    // pulse runs shows in end_residual)
-    const bool reference_run = set.reference_run || ss.blades == sim::BladeModel::Chain;
-    const std::size_t first = reference_run ? 0 : 1;
-    parallelFor(runs.size() - first, set.threads, [&](std::size_t k) {
-        const std::size_t r = k + first;
-        spdlog::debug("identify V = {:.2f} m/s: run {} ({})", v, r, runs[r].dof < 0 ? "reference" : kDofNames[runs[r].dof]);
-        res[r] = sim.simulate(runs[r].dof < 0 ? sim::HubMotion::none() : pulseMotion(ps, runs[r].dof, runs[r].A), t_end, dt, t0);
-    });
-    if (!reference_run) {  // the steady loads in place of the reference run
-        res[0] = res[1];
-        for (auto& smp : res[0]) smp.load = out.steady.load;
-    }
-    const auto& ref = res[0];
-    // the pulse itself, sampled like the responses
-    auto pulseSamples = [&](double A) {
-        std::vector<double> x(ns);
-        const sim::HubMotion m = pulseMotion(ps, 0, A);
-        for (int i = 0; i < ns; ++i) {
-            double q[6], qd[6], qdd[6];
-            m.eval(t0 + i * dt, q, qd, qdd);
-            x[i] = q[0];
-        }
-        return x;
-    };
     std::vector<std::vector<std::complex<double>>> col(6);  // [dof][nf*6]
     std::size_t nf = 0;
     double peak = 0, tail = 0;
-    auto reduce = [&](const std::vector<sim::HubLoadSample>& r, double A, std::vector<std::complex<double>>& Hcol) {
-        const std::vector<double> x = pulseSamples(A);
-        Hcol.clear();
-        for (int i = 0; i < 6; ++i) {
-            std::vector<double> d(ns);
-            for (int k = 0; k < ns; ++k) d[k] = r[k].load[i] - ref[k].load[i];
-            for (int k = 0; k < ns; ++k) {
-                peak = std::max(peak, std::abs(d[k]));
-                if (t0 + k * dt > t_end - T) tail = std::max(tail, std::abs(d[k]));
-            }
-            std::vector<double> f;
-            const auto h = transferFunction(d, x, dt, ps.f_max, &f);
-            if (out.freq.empty()) out.freq = f;
-            nf = f.size();
-            Hcol.resize(nf * 6);
-            for (std::size_t k = 0; k < nf; ++k) Hcol[k * 6 + i] = h[k];
-        }
-    };
-    for (std::size_t r = 1; r <= dofs.size(); ++r) {
-        reduce(res[r], ps.amplitude, col[runs[r].dof]);
-        out.identified[runs[r].dof] = true;
-    }
     const auto Q = quarterTurnX();
     auto turned = [&](const std::vector<std::complex<double>>& c) {
         std::vector<std::complex<double>> o(c.size());
@@ -207,17 +144,115 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
         }
         return den > 0 ? std::sqrt(num / den) : 0.0;
     };
-    if (set.all_dofs) {
+    // the columns the settings ask for (the pulse method's excited and mirrored DOFs)
+    std::vector<int> dofs = set.all_dofs ? std::vector<int>{0, 1, 2, 3, 4, 5} : std::vector<int>{1, 4};
+    if (!set.all_dofs && set.axial) dofs = {0, 1, 3, 4};
+    if (set.method == TmMethod::Linear) {
+        // the linearised model in the frequency domain: all six columns at once
+        const sim::PeriodicLinearization L = sim.linearize(set.linear_azimuths);
+        out.method = TmMethod::Linear;
+        out.freq = tmFrequencies(ps);
+        nf = out.freq.size();
+        const LinearTm lt = evaluateLinearTm(L, out.freq);
+        for (int j = 0; j < 6; ++j) {
+            col[j].resize(nf * 6);
+            for (std::size_t k = 0; k < nf; ++k)
+                for (int i = 0; i < 6; ++i) col[j][k * 6 + i] = lt.H[(k * 6 + i) * 6 + j];
+        }
         out.mirror_error = std::max(relDiff(col[2], turned(col[1])), relDiff(col[5], turned(col[4])));
+        for (int j = 0; j < 6; ++j) {  // the DOFs the pulse method would give: the same TM file content
+            const bool asked = std::find(dofs.begin(), dofs.end(), j) != dofs.end() ||
+                               (!set.all_dofs && (j == 2 || j == 5));
+            if (!asked) col[j].assign(nf * 6, 0.0);
+            out.identified[j] = asked;
+        }
+        out.periodic_remainder = lt.periodic_remainder;
+        out.harmonic_remainder = L.harmonic_remainder;
+        out.a_variation = L.a_variation;
+        out.linear_states = L.nx;
+        spdlog::debug("identify V = {:.2f} m/s: linear TM, {} states, {} realizations, periodic remainder {:.2e}, harmonic "
+                      "remainder {:.2e}, A variation {:.2e}",
+                      v, L.nx, L.realizations, lt.periodic_remainder, L.harmonic_remainder, L.a_variation);
+        // the linearisation's checks: an axisymmetric rotor of N >= 3 blades leaves round-off in each
+        if (lt.periodic_remainder > 1e-4 || L.harmonic_remainder > 1e-4 || L.a_variation > 1e-4)
+            spdlog::warn("identify V = {:.2f} m/s, linear method: the linearised hub loads are not time-invariant as an "
+                         "axisymmetric rotor's must be (periodic remainder {:.2e}, harmonics beyond 2/rev {:.2e}, variation "
+                         "of the blade state matrix over the azimuth {:.2e}); compare with the pulse method",
+                         v, lt.periodic_remainder, L.harmonic_remainder, L.a_variation);
     } else {
-        col[2] = turned(col[1]);
-        col[5] = turned(col[4]);
-        out.identified[2] = out.identified[5] = true;
-    }
-    if (set.linearity) {
-        std::vector<std::complex<double>> half;
-        reduce(res.back(), 0.5 * ps.amplitude, half);
-        out.linearity = relDiff(half, col[4]);
+        const double dt = ps.dt(), T = ps.width(), t_end = ps.record();
+        const int ns = ps.samples() - 1;  // midpoint samples in [0, record]
+        // samples at the cell midpoints (k + 1/2) dt: off the pulse edges where the acceleration jumps
+        const double t0 = 0.5 * dt;
+        // the runs: reference, one pulse per excited DOF, the half-amplitude theta pulse (linearity)
+        struct Run {
+            int dof;    // -1: reference
+            double A;
+        };
+        std::vector<Run> runs{{-1, 0.0}};
+        for (int d : dofs) runs.push_back({d, ps.amplitude});
+        if (set.linearity) runs.push_back({4, 0.5 * ps.amplitude});
+        std::vector<std::vector<sim::HubLoadSample>> res(runs.size());
+        // the reference run: chain blades always; modal and rigid blades only when asked (their steady state is exact,
+        // KINSOL: the steady loads change the TM by < 5e-7 of a column's maximum, bench/explore_step; a drift of the
+        // pulse runs shows in end_residual)
+        const bool reference_run = set.reference_run || ss.blades == sim::BladeModel::Chain;
+        const std::size_t first = reference_run ? 0 : 1;
+        parallelFor(runs.size() - first, set.threads, [&](std::size_t k) {
+            const std::size_t r = k + first;
+            spdlog::debug("identify V = {:.2f} m/s: run {} ({})", v, r, runs[r].dof < 0 ? "reference" : kDofNames[runs[r].dof]);
+            res[r] = sim.simulate(runs[r].dof < 0 ? sim::HubMotion::none() : pulseMotion(ps, runs[r].dof, runs[r].A), t_end, dt, t0);
+        });
+        if (!reference_run) {  // the steady loads in place of the reference run
+            res[0] = res[1];
+            for (auto& smp : res[0]) smp.load = out.steady.load;
+        }
+        const auto& ref = res[0];
+        // the pulse itself, sampled like the responses
+        auto pulseSamples = [&](double A) {
+            std::vector<double> x(ns);
+            const sim::HubMotion m = pulseMotion(ps, 0, A);
+            for (int i = 0; i < ns; ++i) {
+                double q[6], qd[6], qdd[6];
+                m.eval(t0 + i * dt, q, qd, qdd);
+                x[i] = q[0];
+            }
+            return x;
+        };
+        auto reduce = [&](const std::vector<sim::HubLoadSample>& r, double A, std::vector<std::complex<double>>& Hcol) {
+            const std::vector<double> x = pulseSamples(A);
+            Hcol.clear();
+            for (int i = 0; i < 6; ++i) {
+                std::vector<double> d(ns);
+                for (int k = 0; k < ns; ++k) d[k] = r[k].load[i] - ref[k].load[i];
+                for (int k = 0; k < ns; ++k) {
+                    peak = std::max(peak, std::abs(d[k]));
+                    if (t0 + k * dt > t_end - T) tail = std::max(tail, std::abs(d[k]));
+                }
+                std::vector<double> f;
+                const auto h = transferFunction(d, x, dt, ps.f_max, &f);
+                if (out.freq.empty()) out.freq = f;
+                nf = f.size();
+                Hcol.resize(nf * 6);
+                for (std::size_t k = 0; k < nf; ++k) Hcol[k * 6 + i] = h[k];
+            }
+        };
+        for (std::size_t r = 1; r <= dofs.size(); ++r) {
+            reduce(res[r], ps.amplitude, col[runs[r].dof]);
+            out.identified[runs[r].dof] = true;
+        }
+        if (set.all_dofs) {
+            out.mirror_error = std::max(relDiff(col[2], turned(col[1])), relDiff(col[5], turned(col[4])));
+        } else {
+            col[2] = turned(col[1]);
+            col[5] = turned(col[4]);
+            out.identified[2] = out.identified[5] = true;
+        }
+        if (set.linearity) {
+            std::vector<std::complex<double>> half;
+            reduce(res.back(), 0.5 * ps.amplitude, half);
+            out.linearity = relDiff(half, col[4]);
+        }
     }
     // thesis §3.1.2, keep_polar_inertia: with m_scale the rotor keeps its nominal polar inertia. The Simbody
     // model carries the scaled blades; the difference dIp (either sign, so not a body) is added here as the
@@ -231,8 +266,8 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
             if (!col[4].empty()) col[4][k * 6 + 5] += g;
             if (!col[5].empty()) col[5][k * 6 + 4] -= g;
         }
-    out.end_residual = peak > 0 ? tail / peak : 0.0;
-    if (ss.rho > 0 && ss.blades == sim::BladeModel::Rigid && !ss.unsteady_lift) {
+    out.end_residual = set.method == TmMethod::Linear ? NAN : peak > 0 ? tail / peak : 0.0;  // linear: no record
+    if (ss.rho > 0 && ss.blades == sim::BladeModel::Rigid && !ss.unsteady_lift && !col[4].empty()) {
         // low-frequency limit vs the quasi-static tilt stiffness (rigid quasi-steady blades in air only)
         std::array<double, 6> qp{}, qm{};
         qp[4] = ps.amplitude;

@@ -1,5 +1,6 @@
 #include "whirl/identify/tm_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -29,16 +30,25 @@ std::string describeCommon(const ConfigSpec& c) {
     std::string d = fmt::format("blades {}", sim::toString(s.blades));
     if (s.blades == sim::BladeModel::Modal) d += fmt::format(" n_modes {}", s.n_modes);
     if (s.blades == sim::BladeModel::Chain) d += fmt::format(" n_segments {}", s.n_segments);
-    d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; RK-Merson accuracy {:.17g}, eta_unit {:.17g}, "
-                     "alpha_unit {:.17g}, {}",
-                     prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", identificationAccuracy(s),
-                     s.eta_unit, s.alpha_unit,
-                     s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
-                                                       : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
-    d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
-                     toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
-    d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
-                                                                 : "; pulse runs minus the steady loads (no reference run)";
+    if (set.method == TmMethod::Linear) {  // no pulse runs: the frequency bins of the pulse record, the linearisation
+        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; eta_unit {:.17g}, alpha_unit {:.17g}",
+                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", s.eta_unit, s.alpha_unit);
+        d += fmt::format("; method linear: the model linearised about the steady state by central differences at {} azimuths "
+                         "per revolution, its transfer function on the FFT bins of a record of {} widths 1/f_max, f_max {:.17g} "
+                         "Hz, {} samples per width",
+                         set.linear_azimuths, p.record_widths, p.f_max, p.samples_per_width);
+    } else {
+        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; RK-Merson accuracy {:.17g}, eta_unit {:.17g}, "
+                         "alpha_unit {:.17g}, {}",
+                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", identificationAccuracy(s),
+                         s.eta_unit, s.alpha_unit,
+                         s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
+                                                           : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
+        d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
+                         toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
+        d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
+                                                                     : "; pulse runs minus the steady loads (no reference run)";
+    }
     d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
     if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
     else d += fmt::format("; trim {}", c.trim);
@@ -136,6 +146,14 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
     t.gyroscopic_included = true;
     t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
                                        t.V.back(), t.nV()));
+    if (c.set.method == TmMethod::Linear) {
+        double pr = 0;
+        for (const auto& q : pts) pr = std::max(pr, q.periodic_remainder);
+        t.operations.push_back(fmt::format("linear method: H of the model linearised about each speed's steady state, in the "
+                                           "frequency domain ({} blade states; largest periodic remainder {:.2e}, round-off "
+                                           "for an axisymmetric rotor)",
+                                           pts.front().linear_states, pr));
+    }
     if (pts.front().polar_compensation != 0.0)
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
                                            "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",

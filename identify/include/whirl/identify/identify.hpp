@@ -53,7 +53,19 @@ struct PulseSettings {
 sim::SimSettings identificationSimDefaults();
 double identificationAccuracy(const sim::SimSettings& s);  // the accuracy identifyPoint integrates at
 
+// How a point's TM is obtained.
+//   Pulse:  the thesis' method (§2.3.2, §3.2): time-domain pulse runs of the Simbody propeller, FFT of the hub loads.
+//   Linear: the same Simbody model linearised about the steady state (sim::PropellerSimulation::linearize, central
+//           differences of every force) and its transfer function evaluated directly in the frequency domain on the
+//           pulse method's frequency bins; the rotating blade coefficients are expanded in harmonics of the rotor speed,
+//           which for N >= 3 blades gives the time-invariant hub TM (the multiblade, Coleman, transformation). No pulse,
+//           no record length, no integration error; an independent check of the pulse TM and a fast path for dense sweeps.
+enum class TmMethod { Pulse, Linear };
+const char* toString(TmMethod m);          // "pulse" | "linear"
+TmMethod parseTmMethod(const std::string& s);  // throws InputError (key --method)
+
 struct IdentifySettings {
+    TmMethod method = TmMethod::Pulse;
     sim::SimSettings sim = identificationSimDefaults();  // blade model, modes, rho, accuracy (v and pitch set per point)
     PulseSettings pulse;
     bool axial = false;          // also identify the x and phi columns
@@ -65,6 +77,7 @@ struct IdentifySettings {
     bool reference_run = false;
     int threads = 0;             // simulation runs (reference, pulses) in parallel (0 = all cores); results
                                  // do not depend on it
+    int linear_azimuths = 8;     // TmMethod::Linear: azimuth samples per revolution of the linearisation
 };
 
 // The hub motion of a pulse of the given shape in DOF `dof` (0..5).
@@ -79,7 +92,7 @@ struct PointTM {
     std::vector<std::complex<double>> H;       // [nf][6][6]
     std::array<bool, 6> identified{};          // columns obtained (directly or by mirroring)
     double linearity = -1;                     // relative change of H(:, theta) at half amplitude (-1: not run)
-    double end_residual = 0;                   // largest |dF| in the last pulse width / its peak
+    double end_residual = 0;                   // largest |dF| in the last pulse width / its peak (NaN: linear method)
     double mirror_error = -1;                  // |H_z - Q H_y| / |H_y| and psi vs theta (-1: not run)
     // |H(0)[:, theta] - K_qs| / |K_qs|: the zero-frequency bin of the theta column against the quasi-static
     // tilt stiffness K_qs (PropellerSimulation::calcFrozenStaticLoads, central difference at +-amplitude), for
@@ -88,11 +101,31 @@ struct PointTM {
     // mode (1.5P), so their zero-frequency response is dynamic, not quasi-static.
     double low_frequency_error = -1;
     double polar_compensation = 0;             // kg m^2, m_scale polar-inertia compensation added to H (gyroscopic)
+    TmMethod method = TmMethod::Pulse;
+    // TmMethod::Linear (-1 / 0 otherwise): the checks of the linearisation (see LinearTm, sim::PeriodicLinearization)
+    double periodic_remainder = -1;
+    double harmonic_remainder = -1;
+    double a_variation = -1;
+    int linear_states = 0;
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 
 // Identify at speed v and blade pitch pitch_075 (rad; the caller trims first when a trim law is used).
 PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075);
+
+// The frequencies of a point's TM: the FFT bins f_k = k / (N dt) <= f_max of the pulse record (both methods).
+std::vector<double> tmFrequencies(const PulseSettings& ps);
+
+// The hub TM of a periodic linearisation (sim::PeriodicLinearization) at the frequencies freq (Hz):
+//   H(w) = sum_m C_{-m} (i (w + m Omega) I - A)^-1 B_m(w) + D_0(w)
+// by one real Hessenberg reduction of A and a Hessenberg solve per frequency and harmonic. periodic_remainder: the
+// largest part of the response at w + k Omega, k != 0 (sum_m C_{k-m} (...)^-1 B_m + D_k), relative to max_f |H(f)|
+// (Frobenius norms): round-off for an axisymmetric rotor of N >= 3 blades, O(1) where the hub loads are periodic.
+struct LinearTm {
+    std::vector<std::complex<double>> H;  // [nf][6][6]
+    double periodic_remainder = 0;
+};
+LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector<double>& freq);
 
 // H(f) = FFT(y) / FFT(x) at the FFT bins f_k = k / (N dt) <= f_max (FFTW, real-to-complex).
 std::vector<std::complex<double>> transferFunction(const std::vector<double>& y, const std::vector<double>& x, double dt,

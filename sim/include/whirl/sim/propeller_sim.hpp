@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <string>
@@ -146,6 +147,34 @@ struct SteadyState {
     std::vector<double> blade_state_matrix;
 };
 
+// The propeller linearised about its steady state under prescribed hub motion (PropellerSimulation::linearize),
+// for the transfer matrix computed in the frequency domain:
+//   x' = A x + B(t) u,   dF = C(t) x + D(t) u,   u = (q, q', q'') of the hub (6 + 6 + 6, P, SI, as HubMotion),
+// x = the blade states of all N blades (chain blades: the free joint angles and speeds; modal blades: the scaled modal
+// coordinates and their rates; the lag states of the unsteady lift), dF = the hub-load perturbation (as simulate()).
+// Each blade's states live in its rotating blade frame and the hub is prescribed, so A is constant; B and C turn with
+// the blades: periodic in t with the rotor period 2 pi / Omega. They are sampled at n_azimuth instants over one
+// revolution by central differences of the Simbody System (every force and frame of simulate(), none assumed) and
+// expanded in harmonics e^{i m Omega t}, |m| <= kMaxHarmonic. For N >= 3 identical blades in axial flow the hub loads
+// are time-invariant (the multiblade, Coleman, argument): only the products of C and B harmonics with m + n = 0
+// survive the sum over the blades, and
+//   H(w) = sum_m C_{-m} (i (w + m Omega) I - A)^-1 B_m(w) + D_0(w),   B_m(w) = Bq_m + i w Bv_m - w^2 Ba_m
+// (identify/, the linear method). The periodic remainder (m + n != 0) measures how well that holds.
+struct PeriodicLinearization {
+    static constexpr int kMaxHarmonic = 2;
+    int nx = 0;                 // blade states (all blades)
+    double omega = 0;           // rad/s, rotor speed: the period of B, C, D is 2 pi / omega
+    int n_azimuth = 0;          // samples over one revolution
+    std::vector<double> A;      // nx x nx, row-major (1/s or 1/s^2 per state unit)
+    // per harmonic m = -kMaxHarmonic..kMaxHarmonic (index m + kMaxHarmonic), complex, row-major; [0..2]: q, q', q''
+    std::vector<std::vector<std::complex<double>>> B[3];  // nx x 6
+    std::vector<std::vector<std::complex<double>>> C;     // 6 x nx
+    std::vector<std::vector<std::complex<double>>> D[3];  // 6 x 6
+    double a_variation = 0;        // max over the samples of max|A(t) - A(0)| / max|A(0)| (0: A is constant)
+    double harmonic_remainder = 0; // largest coefficient of B, C, D beyond kMaxHarmonic / the largest coefficient
+    long realizations = 0;         // System realizations used
+};
+
 class PropellerSimulation {
 public:
     PropellerSimulation(const PropellerDefinition& prop, const SimSettings& settings);
@@ -175,6 +204,10 @@ public:
     // quasi-static hub loads of a rigid-blade rotor (elastic blades: the instantaneous loads with the modal
     // coordinates frozen, which is not a quasi-static state of theirs).
     std::array<double, 6> calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth = 16) const;
+
+    // The linearisation about the steady state (see PeriodicLinearization), n_azimuth >= 2 kMaxHarmonic + 3 samples
+    // per revolution (solves the steady state on first use). Rigid, modal (with or without lag states) and chain blades.
+    PeriodicLinearization linearize(int n_azimuth = 8) const;
 
 private:
     void ensureSteady() const;  // solveSteady() once, thread-safe
