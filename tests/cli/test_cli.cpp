@@ -721,6 +721,29 @@ TEST_F(Help, SpeedOptionsHaveOneMeaningAndImplausibleSpeedsAreRefused) {
     EXPECT_NE(e.err.find("only one of"), std::string::npos) << e;
 }
 
+// `whirl identify --method linear`: the TM of the linearised model (README "Linear TMs"), reported per point with its
+// multiblade check and its states (3 modes x 2 x 5 blades); no record, so no end residual; a bad method exits 2.
+TEST_F(Help, IdentifyByTheLinearMethod) {
+    const std::string prop = kSource + "/models/propeller.yaml";
+    const fs::path f = tmp.path() / "lin.h5";
+    const Result a = run({"identify", prop, "--trim", "windmill", "--v", "120,142", "--method", "linear", "--out", f.string(), "--json"});
+    ASSERT_EQ(a.code, 0) << a;
+    const json j = json::parse(a.out);
+    EXPECT_EQ(j["method"], "linear");
+    ASSERT_EQ(j["points"].size(), 2u);
+    for (const auto& p : j["points"]) {
+        EXPECT_EQ(p["linear_states"], 30) << p;
+        EXPECT_LT(p["periodic_remainder"].get<double>(), 1e-5) << p;
+        EXPECT_TRUE(p["end_residual"].is_null()) << p;
+        EXPECT_LT(p["mirror_error"].get<double>(), 1e-6) << "axisymmetric: z, psi are the turned y, theta columns " << p;
+    }
+    EXPECT_TRUE(fs::exists(f));
+    const Result b = run({"identify", prop, "--trim", "windmill", "--v", "142", "--method", "fft", "--out", (tmp.path() / "x.h5").string()});
+    EXPECT_EQ(b.code, 2) << b;
+    EXPECT_NE(b.err.find("--method"), std::string::npos) << b;
+    EXPECT_FALSE(fs::exists(tmp.path() / "x.h5"));
+}
+
 }  // namespace
 
 // A second YAML document, invalid UTF-8 and a FIFO are input errors (exit 2 naming the file), never silently

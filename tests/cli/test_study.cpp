@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -514,6 +515,55 @@ TEST(Run, LiftLagPairsStandBesideTheThesis) {
                           p0),
               std::string::npos)
         << report.substr(p0, 2000);
+}
+
+// The linear method (README "Linear TMs") beside the pulse method in one study, rigid and elastic blades: the same
+// flutter speeds within 0.1 % (the TMs differ by ~2e-4 of a column's maximum, the pulse's own discretisation), the
+// method recorded in the TM file, summary.json and the report; a bad method names its key.
+TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
+    TempDir tmp;
+    std::string study = readFile(kSource + "/models/study-2dof.yaml");
+    study = study.substr(0, study.find("cases:")) +
+            "cases:\n  - {name: tm_rigid, blades: rigid, quick: true}\n"
+            "  - {name: tm_rigid_linear, blades: rigid, tm_method: linear, quick: true}\n"
+            "  - {name: tm_k10, blades: modal, k_scale: 10, quick: true}\n"
+            "  - {name: tm_k10_linear, blades: modal, k_scale: 10, tm_method: linear, quick: true}\n"
+            "flutter: {method: g, hr: false, v_min: 85.2, v_max: 170.4, n_speeds: 121}\n"
+            "quick: {speeds: [0.6, 0.8, 1.0, 1.2], record_widths: 50, samples_per_width: 50, n_speeds: 61}\n";
+    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
+    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+    const fs::path out = tmp.path() / "run";
+    const Result r = runQuickStudy(tmp.path(), study, out);
+    ASSERT_EQ(r.code, 0) << r;
+    const json s = json::parse(r.out);
+    for (const std::string c : {"tm_rigid", "tm_k10"}) {
+        ASSERT_TRUE(s["flutter_speeds"][c].is_number()) << c << ": " << s["flutter_speeds"];
+        ASSERT_TRUE(s["flutter_speeds"][c + "_linear"].is_number()) << c << ": " << s["flutter_speeds"];
+        const double vp = s["flutter_speeds"][c].get<double>(), vl = s["flutter_speeds"][c + "_linear"].get<double>();
+        EXPECT_NEAR(vl / vp, 1.0, 1e-3) << c << ": pulse " << vp << ", linear " << vl;
+    }
+    for (const auto& q : s["tm_quality"]) {
+        const std::string c = q["case"];
+        const bool linear = c.find("_linear") != std::string::npos;
+        EXPECT_EQ(q["method"], linear ? "linear" : "pulse") << q;
+        EXPECT_EQ(q["end_residual_max"].is_null(), linear) << "no record in the linear method: " << q;
+    }
+    const json info = tmInfo(out / "tm/tm_k10_linear.h5", tmp.path());
+    EXPECT_NE(info.dump().find("method linear"), std::string::npos) << info.dump().substr(0, 3000);
+    const std::string report = readFile(out / "report.md");
+    EXPECT_NE(report.find("| tm_k10_linear | linear |"), std::string::npos) << report;
+    EXPECT_NE(report.find("| tm_k10 | pulse |"), std::string::npos) << report;
+    for (const auto& [from, to, key] : {std::tuple<std::string, std::string, std::string>{"tm_method: linear, quick", "tm_method: fft, quick", "cases[1].tm_method"},
+                                        {"linearity: one", "linearity: one, tm_method: modal", "simulation.tm_method"}}) {
+        std::string t = study;
+        ASSERT_NE(t.find(from), std::string::npos) << from;
+        t.replace(t.find(from), from.size(), to);
+        const fs::path f = tmp.path() / "bad.yaml";
+        writeFile(f, t);
+        const Result e = runWhirl({"sweep", f.string(), "--out", (tmp.path() / "bad").string()}, tmp.path());
+        EXPECT_EQ(e.code, 2) << to << "\n" << e.err;
+        EXPECT_NE(e.err.find("'" + key + "'"), std::string::npos) << key << ": " << e.err;
+    }
 }
 
 TEST(Run, TunedWfAircraftQuickStudy) {
