@@ -38,6 +38,7 @@ struct IdentifyOptions {
     int modes = 3, widths = 50, samples = 50, jobs = 0;
     bool all_dofs = false, axial = false, json = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
+    std::vector<CLI::Option*> pulse_only;  // options of the pulse runs, refused with --method linear
 };
 
 void runIdentify(const IdentifyOptions& o) {
@@ -69,6 +70,11 @@ void runIdentify(const IdentifyOptions& o) {
         throw InputError("command line", 0, "--linearity", "must be none, one or all", o.linearity);
     }
     set.method = parseTmMethod(o.method);
+    if (set.method == TmMethod::Linear)
+        for (const CLI::Option* opt : o.pulse_only)
+            if (opt->count())
+                throw InputError("command line", 0, opt->get_name(),
+                                 "applies to the pulse runs; the linear method has none (README \"Linear TMs\")");
     set.pulse.f_max = o.f_max;
     set.pulse.amplitude = o.amplitude;
     set.pulse.record_widths = o.widths;
@@ -194,17 +200,17 @@ void registerIdentifyCommands(CLI::App& app) {
         o->m_opt = c->add_option("--m-scale", o->m_scale, "Blade mass scale (overrides the file)");
         o->rho_opt = c->add_option("--rho", o->rho, "Air density (kg/m^3); default operating.rho");
         c->add_option("--f-max", o->f_max, "Band of the TM (Hz); pulse width 1/f_max")->check(CLI::PositiveNumber);
-        c->add_option("--amplitude", o->amplitude, "Pulse amplitude (m or rad)")->check(CLI::PositiveNumber);
+        o->pulse_only.push_back(c->add_option("--amplitude", o->amplitude, "Pulse amplitude (m or rad)")->check(CLI::PositiveNumber));
         c->add_option("--record-widths", o->widths, "Record length in pulse widths")->check(CLI::Range(2, 1000));
         c->add_option("--samples-per-width", o->samples,
                       "Output samples per pulse width (thesis: 402 fixed steps)")
             ->check(CLI::Range(8, 100000));
-        c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian");
-        c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2));
+        o->pulse_only.push_back(c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian"));
+        o->pulse_only.push_back(c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2)));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");
-        c->add_option("--linearity", o->linearity,
-                      "Half-amplitude theta pulse, relative H change reported: none | one (at the speed nearest V_D) | all");
+        o->pulse_only.push_back(c->add_option("--linearity", o->linearity,
+                      "Half-amplitude theta pulse, relative H change reported: none | one (at the speed nearest V_D) | all"));
         c->add_option("--jobs", o->jobs, "Parallel simulations (0 = all cores)")->check(CLI::NonNegativeNumber);
         c->add_option("--out", o->out, "TM file to write (HDF5)")->required();
         c->add_flag("--json", o->json, "JSON summary on stdout");

@@ -742,6 +742,17 @@ TEST_F(Help, IdentifyByTheLinearMethod) {
     EXPECT_EQ(b.code, 2) << b;
     EXPECT_NE(b.err.find("--method"), std::string::npos) << b;
     EXPECT_FALSE(fs::exists(tmp.path() / "x.h5"));
+    // the options of the pulse runs do not apply to the linear method: refused, not silently ignored
+    for (const std::vector<std::string>& extra : {std::vector<std::string>{"--amplitude", "1e-4"}, {"--linearity", "all"}}) {
+        std::vector<std::string> args = {"identify", prop, "--trim", "windmill", "--v", "142", "--method", "linear",
+                                         "--out", (tmp.path() / "y.h5").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Result c = run(args);
+        EXPECT_EQ(c.code, 2) << c;
+        EXPECT_NE(c.err.find(extra[0]), std::string::npos) << c;
+        EXPECT_NE(c.err.find("linear method"), std::string::npos) << c;
+        EXPECT_FALSE(fs::exists(tmp.path() / "y.h5"));
+    }
 }
 
 }  // namespace
