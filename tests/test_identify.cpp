@@ -77,7 +77,7 @@ TEST(Identify, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
             const double w = 2 * kPi * tm.freq[k];
             Eigen::Matrix<std::complex<double>, 6, 6> A = Eigen::Matrix<std::complex<double>, 6, 6>::Zero();
             A(0, 0) = A(1, 1) = A(2, 2) = m * w * w;
-            A(3, 3) = Ip * w * w;  // (not checked here: the roll column; tests/test_linear_tm.cpp checks it)
+            A(3, 3) = 0.0;  // spin about x is prescribed: a hub roll phi changes nothing (u = spin rate stays)
             A(4, 4) = A(5, 5) = It * w * w;
             A(4, 5) = std::complex<double>(0, -w * s * Om * Ip);  // My per psi
             A(5, 4) = std::complex<double>(0, w * s * Om * Ip);   // Mz per theta

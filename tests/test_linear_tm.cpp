@@ -53,7 +53,8 @@ sim::PeriodicLinearization emptyLinearization(int nx, double omega) {
 // the constant harmonic, a first-order state (2) driven by q of DOF 4 at +1/rev and observed at -1/rev (so it responds
 // at w + Omega and is seen back at w), and D terms in q, q', q''. Closed form:
 //   H(1,1) = c0 (i w - A_osc)^-1 b0 (-w^2) + d1 i w,   H(2,4) = c (i (w + Omega) - a)^-1 b + dq - da w^2.
-// A second 1/rev output (C_{+1}) is seen at w + 2 Omega only: it is the periodic remainder, exactly |c2 b / (i(w+Omega) - a)|.
+// A second 1/rev output (C_{+1}) is seen at w + 2 Omega only: it is the periodic remainder, exactly |c2 b / (i(w+Omega) - a)|
+// relative to the largest |H(2, 4)| (its column's largest entry).
 TEST(LinearTm, HarmonicTransferFunctionOfAKnownSystem) {
     const double Om = 2 * M_PI * 5.0, w0 = 2 * M_PI * 12.0, zeta = 0.03, a = -7.0;
     sim::PeriodicLinearization L = emptyLinearization(3, Om);
@@ -86,7 +87,7 @@ TEST(LinearTm, HarmonicTransferFunctionOfAKnownSystem) {
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j)
                 if (!((i == 1 && j == 1) || (i == 2 && j == 4))) EXPECT_EQ(t.H[(k * 6 + i) * 6 + j], cd(0)) << i << j;
-        hmax = std::max(hmax, std::hypot(std::abs(h11), std::abs(h24)));
+        hmax = std::max(hmax, std::abs(h24));  // the remainder's column (theta): relative to that column's largest entry
         rmax = std::max(rmax, std::abs(c2 * b / (cd(0, w + Om) - a)));
     }
     EXPECT_NEAR(t.periodic_remainder, rmax / hmax, 1e-12);
@@ -187,6 +188,30 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
     }
     EXPECT_EQ(L.linear_states, 2 * 3 * reference().n_blades);
     EXPECT_TRUE(std::isnan(L.end_residual)) << "no record, no end residual";
+}
+
+// The propeller turning the other way (plus_x, simulated as the mirror image: the hub motion mirrored on input, the
+// loads on output) with modal blades and the lag states of the unsteady lift: linear and pulse TMs agree as for
+// minus_x (the pulse's own error, ~3e-4 of a column's maximum).
+TEST(LinearTm, PlusXRotorWithLagStatesAgreesWithThePulseTm) {
+    sim::PropellerDefinition p = reference();
+    p.rotation = RotationSense::PlusX;
+    IdentifySettings set;
+    set.sim.blades = sim::BladeModel::Modal;
+    set.sim.n_modes = 3;
+    set.sim.unsteady_lift = true;
+    set.pulse.record_widths = 26;
+    set.threads = 1;
+    const PointTM P = identifyPoint(p, set, 142.0, 41 * kDegToRad);
+    set.method = TmMethod::Linear;
+    const PointTM L = identifyPoint(p, set, 142.0, 41 * kDegToRad);
+    EXPECT_EQ(L.linear_states, (2 * 3 + 2 * p.aero.n_strips) * p.n_blades);
+    for (int j : {1, 4}) {
+        const double d = columnDeviation(P, L, j);
+        std::printf("plus_x, unsteady lift, column %s: pulse vs linear %.2e\n", kDofNames[j], d);
+        EXPECT_LT(d, 1e-3) << kDofNames[j];
+    }
+    EXPECT_LT(L.periodic_remainder, 1e-5);
 }
 
 // The multiblade argument: with N >= 3 identical blades the products of the 1/rev coefficients cancel in the sum over

@@ -119,9 +119,12 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     out.blade_alone = sim::bladeAloneStability(out.steady);
     if (out.blade_alone.computed && !out.blade_alone.stable)
         spdlog::warn("identify V = {:.2f} m/s: the blade alone is unstable at this operating point ({}: largest real part "
-                     "{:.4g} 1/s at {:.3f} Hz): an instability of the blade itself, not whirl; the pulse response grows and "
-                     "this point's TM is not a transfer function of a stable system",
-                     v, out.blade_alone.kind, out.blade_alone.max_real_1_s, out.blade_alone.freq_hz);
+                     "{:.4g} 1/s at {:.3f} Hz): an instability of the blade itself, not whirl; {}",
+                     v, out.blade_alone.kind, out.blade_alone.max_real_1_s, out.blade_alone.freq_hz,
+                     set.method == TmMethod::Linear
+                         ? "this point's linear TM is the analytic continuation of an unstable system's transfer function, "
+                           "not a response it can show"
+                         : "the pulse response grows and this point's TM is not a transfer function of a stable system");
     std::vector<std::vector<std::complex<double>>> col(6);  // [dof][nf*6]
     std::size_t nf = 0;
     double peak = 0, tail = 0;
@@ -170,6 +173,13 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
         out.harmonic_remainder = L.harmonic_remainder;
         out.a_variation = L.a_variation;
         out.linear_states = L.nx;
+        out.linear_max_real = L.nx > 0 ? lt.max_real_1_s : NAN;
+        // the whole linearisation (lag states included, which the blade-alone check leaves out): unstable states
+        if (L.nx > 0 && lt.max_real_1_s > 0 && !(out.blade_alone.computed && !out.blade_alone.stable))
+            spdlog::warn("identify V = {:.2f} m/s, linear method: the linearised propeller with the hub held is unstable "
+                         "(largest real part {:.4g} 1/s at {:.3f} Hz); this point's TM is the analytic continuation of its "
+                         "transfer function, not a response it can show",
+                         v, lt.max_real_1_s, lt.max_real_freq_hz);
         spdlog::debug("identify V = {:.2f} m/s: linear TM, {} states, {} realizations, periodic remainder {:.2e}, harmonic "
                       "remainder {:.2e}, A variation {:.2e}",
                       v, L.nx, L.realizations, lt.periodic_remainder, L.harmonic_remainder, L.a_variation);

@@ -1,5 +1,6 @@
 // The TM of the linearised propeller in the frequency domain (identify.hpp: TmMethod::Linear, evaluateLinearTm).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 
@@ -98,9 +99,17 @@ LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector
         CQ[m] = nx > 0 ? MatC(c * Q.cast<cd>()) : c;
     }
     LinearTm out;
+    if (nx > 0) {
+        const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+        for (Eigen::Index k = 0; k < ev.size(); ++k)
+            if (ev[k].real() > out.max_real_1_s) {
+                out.max_real_1_s = ev[k].real();
+                out.max_real_freq_hz = std::abs(ev[k].imag()) / (2 * M_PI);
+            }
+    }
     out.H.assign(freq.size() * 36, 0.0);
     MatC W, X[nh];
-    double hmax = 0, rmax = 0;
+    std::array<double, 6> hmax{}, rmax{};  // per column: the largest entry of H and of the periodic remainder
     const cd I(0, 1);
     for (std::size_t f = 0; f < freq.size(); ++f) {
         const double w = 2 * M_PI * freq[f];
@@ -114,16 +123,18 @@ LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector
             if (std::abs(k) <= Hh) R = D[0][k + Hh] + (I * w) * D[1][k + Hh] - (w * w) * D[2][k + Hh];
             for (int m = -Hh; m <= Hh; ++m)
                 if (std::abs(k - m) <= Hh && nx > 0) R += CQ[k - m + Hh] * X[m + Hh];
-            if (k == 0) {
+            for (int j = 0; j < 6; ++j) {
+                const double c = R.col(j).cwiseAbs().maxCoeff();
+                if (k == 0) hmax[j] = std::max(hmax[j], c);
+                else rmax[j] = std::max(rmax[j], c);
+            }
+            if (k == 0)
                 for (int i = 0; i < 6; ++i)
                     for (int j = 0; j < 6; ++j) out.H[(f * 6 + i) * 6 + j] = R(i, j);
-                hmax = std::max(hmax, R.norm());
-            } else {
-                rmax = std::max(rmax, R.norm());
-            }
         }
     }
-    out.periodic_remainder = hmax > 0 ? rmax / hmax : 0.0;
+    for (int j = 0; j < 6; ++j)
+        if (hmax[j] > 0) out.periodic_remainder = std::max(out.periodic_remainder, rmax[j] / hmax[j]);
     return out;
 }
 

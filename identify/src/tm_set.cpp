@@ -62,12 +62,15 @@ std::string describeCommon(const ConfigSpec& c) {
 }  // namespace
 
 std::string ConfigSpec::describe() const {
-    std::string d = describeCommon(*this) + fmt::format("; linearity {}; V", toString(linearity));
+    // (the linearity check is a pulse run: no input of the linear method)
+    std::string d = describeCommon(*this) + (set.method == TmMethod::Linear ? std::string("; V")
+                                                                              : fmt::format("; linearity {}; V", toString(linearity)));
     for (double x : v) d += fmt::format(" {:.17g}", x);
     return d + " m/s";
 }
 
 std::string ConfigSpec::pointInputs(std::size_t iv) const {
+    if (set.method == TmMethod::Linear) return describeCommon(*this) + fmt::format("; point V {:.17g} m/s", v.at(iv));
     return describeCommon(*this) + fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
 }
 
@@ -124,6 +127,7 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         t.quality_end_residual.push_back(pts[a].end_residual);
         t.quality_mirror_error.push_back(pts[a].mirror_error >= 0 ? pts[a].mirror_error : NAN);
         t.quality_low_frequency_error.push_back(pts[a].low_frequency_error >= 0 ? pts[a].low_frequency_error : NAN);
+        if (c.set.method == TmMethod::Linear) t.quality_periodic_remainder.push_back(pts[a].periodic_remainder);
     }
     const sim::PropellerDefinition& p = c.prop;
     t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
@@ -146,13 +150,13 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
     t.gyroscopic_included = true;
     t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
                                        t.V.back(), t.nV()));
-    if (c.set.method == TmMethod::Linear) {
-        double pr = 0;
-        for (const auto& q : pts) pr = std::max(pr, q.periodic_remainder);
+    if (c.set.method == TmMethod::Linear) {  // no pulse was run: the pulse attributes give only the frequency bins
+        t.pulse_shape = "none (linear method)";
+        t.pulse_amplitude = 0.0;
         t.operations.push_back(fmt::format("linear method: H of the model linearised about each speed's steady state, in the "
-                                           "frequency domain ({} blade states; largest periodic remainder {:.2e}, round-off "
-                                           "for an axisymmetric rotor)",
-                                           pts.front().linear_states, pr));
+                                           "frequency domain ({} blade states; the multiblade check per speed in "
+                                           "quality/periodic_remainder, round-off for an axisymmetric rotor)",
+                                           pts.front().linear_states));
     }
     if (pts.front().polar_compensation != 0.0)
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
@@ -189,6 +193,8 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
     t.quality_end_residual.clear();
     t.quality_mirror_error.clear();
     t.quality_low_frequency_error.clear();
+    t.quality_periodic_remainder.clear();
+    const bool linear = !parts.front().quality_periodic_remainder.empty();
     std::size_t a = 0;
     auto append = [](std::vector<double>& dst, const std::vector<double>& src, std::size_t n) {
         for (std::size_t i = 0; i < n; ++i) dst.push_back(i < src.size() ? src[i] : NAN);
@@ -211,6 +217,7 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
         append(t.quality_end_residual, q.quality_end_residual, q.nV());
         append(t.quality_mirror_error, q.quality_mirror_error, q.nV());
         append(t.quality_low_frequency_error, q.quality_low_frequency_error, q.nV());
+        if (linear) append(t.quality_periodic_remainder, q.quality_periodic_remainder, q.nV());
     }
     t.operations.front() = fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(), t.V.back(), t.nV());
     t.inputs = inputs;

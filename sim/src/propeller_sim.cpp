@@ -502,9 +502,17 @@ PeriodicLinearization PropellerSimulation::linearize(int n_azimuth) const {
                 step.push_back(1e-6);
             }
         }
+    // the z states are scaled, z = (eta - eta_ss) / eta_unit and (a - alpha_ss) / alpha_unit: steps of 1e-6 in eta, a
+    std::vector<double> zstep(nz, 1.0);
+    for (const BladeForce* f : b.prop->force) {
+        if (!f->hasStates()) continue;
+        const int n = f->d_.n_modes, z0 = f->zstart_;
+        for (int k = 0; k < 2 * n; ++k) zstep[z0 + k] = 1e-6 / m.set.eta_unit;
+        for (int k = 0; k < f->nLag(); ++k) zstep[z0 + 2 * n + k] = 1e-6 / m.set.alpha_unit;
+    }
     for (int k = 0; k < nz; ++k) {
         freeY.push_back(nq + nu + k);
-        step.push_back(1.0);  // z = (eta - eta_ss) / eta_unit, (a - alpha_ss) / alpha_unit: 1 is 1e-6 of eta or a
+        step.push_back(zstep[k]);
     }
     const int nx = static_cast<int>(freeY.size());
     PeriodicLinearization L;

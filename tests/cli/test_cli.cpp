@@ -734,6 +734,9 @@ TEST_F(Help, IdentifyByTheLinearMethod) {
     for (const auto& p : j["points"]) {
         EXPECT_EQ(p["linear_states"], 30) << p;
         EXPECT_LT(p["periodic_remainder"].get<double>(), 1e-5) << p;
+        EXPECT_LT(p["harmonic_remainder"].get<double>(), 1e-4) << p;
+        EXPECT_LT(p["a_variation"].get<double>(), 1e-9) << p;
+        EXPECT_LT(p["linear_max_real_1_s"].get<double>(), 0.0) << "the default blades are stable at windmilling " << p;
         EXPECT_TRUE(p["end_residual"].is_null()) << p;
         EXPECT_LT(p["mirror_error"].get<double>(), 1e-6) << "axisymmetric: z, psi are the turned y, theta columns " << p;
     }
@@ -743,7 +746,8 @@ TEST_F(Help, IdentifyByTheLinearMethod) {
     EXPECT_NE(b.err.find("--method"), std::string::npos) << b;
     EXPECT_FALSE(fs::exists(tmp.path() / "x.h5"));
     // the options of the pulse runs do not apply to the linear method: refused, not silently ignored
-    for (const std::vector<std::string>& extra : {std::vector<std::string>{"--amplitude", "1e-4"}, {"--linearity", "all"}}) {
+    for (const std::vector<std::string>& extra : {std::vector<std::string>{"--amplitude", "1e-4"}, {"--linearity", "all"},
+                                                  {"--shape", "gaussian"}, {"--accuracy", "1e-6"}}) {
         std::vector<std::string> args = {"identify", prop, "--trim", "windmill", "--v", "142", "--method", "linear",
                                          "--out", (tmp.path() / "y.h5").string()};
         args.insert(args.end(), extra.begin(), extra.end());

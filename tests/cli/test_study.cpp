@@ -548,8 +548,12 @@ TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
         EXPECT_EQ(q["method"], linear ? "linear" : "pulse") << q;
         EXPECT_EQ(q["end_residual_max"].is_null(), linear) << "no record in the linear method: " << q;
     }
-    const json info = tmInfo(out / "tm/tm_k10_linear.h5", tmp.path());
+    const json info = tmInfo(out / "tm/tm_k10_linear.h5", tmp.path()), pinfo = tmInfo(out / "tm/tm_k10.h5", tmp.path());
     EXPECT_NE(info.dump().find("method linear"), std::string::npos) << info.dump().substr(0, 3000);
+    // the same TM-file content as the pulse method's: speeds, frequencies, frame, units, the flutter equation's trim
+    for (const char* k : {"V_m_s", "n_freq", "f_max_hz", "frame", "units", "rotation", "blade_variant", "k_scale", "trim_law"})
+        EXPECT_EQ(info.value(k, json()), pinfo.value(k, json())) << k << ": " << info.dump().substr(0, 2000);
+    EXPECT_EQ(pinfo.dump().find("method linear"), std::string::npos);
     const std::string report = readFile(out / "report.md");
     EXPECT_NE(report.find("| tm_k10_linear | linear |"), std::string::npos) << report;
     EXPECT_NE(report.find("| tm_k10 | pulse |"), std::string::npos) << report;

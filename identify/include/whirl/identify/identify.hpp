@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <complex>
 #include <string>
 #include <vector>
@@ -107,6 +108,7 @@ struct PointTM {
     double harmonic_remainder = -1;
     double a_variation = -1;
     int linear_states = 0;
+    double linear_max_real = NAN;              // 1/s, largest real part of the linearised blade states (NaN: none)
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 
@@ -119,11 +121,16 @@ std::vector<double> tmFrequencies(const PulseSettings& ps);
 // The hub TM of a periodic linearisation (sim::PeriodicLinearization) at the frequencies freq (Hz):
 //   H(w) = sum_m C_{-m} (i (w + m Omega) I - A)^-1 B_m(w) + D_0(w)
 // by one real Hessenberg reduction of A and a Hessenberg solve per frequency and harmonic. periodic_remainder: the
-// largest part of the response at w + k Omega, k != 0 (sum_m C_{k-m} (...)^-1 B_m + D_k), relative to max_f |H(f)|
-// (Frobenius norms): round-off for an axisymmetric rotor of N >= 3 blades, O(1) where the hub loads are periodic.
+// largest entry of the response at w + k Omega, k != 0 (sum_m C_{k-m} (...)^-1 B_m + D_k), relative to the largest
+// entry of H in the same column over all frequencies (the largest such ratio over the columns): round-off for an
+// axisymmetric rotor of N >= 3 blades, O(1) where the hub loads are periodic. max_real_1_s: the largest real part of
+// the eigenvalues of A (the blade states of all blades, lag states included); positive: the linearised propeller
+// is unstable with the hub held and H is the analytic continuation of its transfer function, not a response.
 struct LinearTm {
     std::vector<std::complex<double>> H;  // [nf][6][6]
     double periodic_remainder = 0;
+    double max_real_1_s = -INFINITY;      // -inf: no states
+    double max_real_freq_hz = 0;          // |Im| / 2 pi of that eigenvalue
 };
 LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector<double>& freq);
 

@@ -171,7 +171,11 @@ struct PeriodicLinearization {
     std::vector<std::vector<std::complex<double>>> C;     // 6 x nx
     std::vector<std::vector<std::complex<double>>> D[3];  // 6 x 6
     double a_variation = 0;        // max over the samples of max|A(t) - A(0)| / max|A(0)| (0: A is constant)
-    double harmonic_remainder = 0; // largest coefficient of B, C, D beyond kMaxHarmonic / the largest coefficient
+    // largest coefficient of B, C, D beyond kMaxHarmonic (those the n_azimuth samples resolve: up to n_azimuth / 2)
+    // relative to the largest kept one, the q', q'' blocks weighted by omega, omega^2. Higher harmonics would fold onto
+    // the kept ones undetected; the linearised coefficients have none above 2/rev (1/rev frame rotations, at most
+    // two of them in D), which this checks up to n_azimuth / 2.
+    double harmonic_remainder = 0;
     long realizations = 0;         // System realizations used
 };
 
