@@ -36,7 +36,7 @@ struct IdentifyOptions {
     SpeedOptions speeds;
     double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
-    bool all_dofs = false, axial = false, json = false;
+    bool all_dofs = false, axial = false, json = false, cross_check = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
     std::vector<CLI::Option*> pulse_only;  // options of the pulse runs, refused with --method linear
 };
@@ -80,6 +80,7 @@ void runIdentify(const IdentifyOptions& o) {
     set.pulse.record_widths = o.widths;
     set.pulse.samples_per_width = o.samples;
     set.all_dofs = o.all_dofs;
+    set.cross_check = o.cross_check;
     set.axial = o.axial;
     const bool trimmed = !o.trim.empty();
     if (trimmed == (o.pitch_opt->count() > 0)) throw InputError("command line", 0, "--trim", "give exactly one of --trim LAW or --pitch DEG");
@@ -121,6 +122,7 @@ void runIdentify(const IdentifyOptions& o) {
                           {"linearity", num(pt.linearity)}, {"low_frequency_error", num(pt.low_frequency_error)},
                           {"periodic_remainder", num(pt.periodic_remainder)}, {"harmonic_remainder", num(pt.harmonic_remainder)},
                           {"a_variation", num(pt.a_variation)}, {"linear_states", pt.linear_states},
+                          {"linear_deviation", num(pt.linear_deviation)},
                           {"linear_max_real_1_s", std::isfinite(pt.linear_max_real) ? ordered_json(pt.linear_max_real) : ordered_json(nullptr)},
                           {"blade_alone", {{"computed", pt.blade_alone.computed},
                                            {"stable", pt.blade_alone.stable},
@@ -211,6 +213,9 @@ void registerIdentifyCommands(CLI::App& app) {
         o->pulse_only.push_back(c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2)));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");
+        o->pulse_only.push_back(c->add_flag("--cross-check", o->cross_check,
+                                            "Also compute each point's TM by the linear method and report the pulse TM's "
+                                            "largest deviation from it (warned above 1e-3; README \"Linear TMs\")"));
         o->pulse_only.push_back(c->add_option("--linearity", o->linearity,
                       "Half-amplitude theta pulse, relative H change reported: none | one (at the speed nearest V_D) | all"));
         c->add_option("--jobs", o->jobs, "Parallel simulations (0 = all cores)")->check(CLI::NonNegativeNumber);

@@ -693,6 +693,7 @@ void runStudy(const RunOptions& o) {
                            {"linearity_max", numOrNull(mx(tms[i].quality_linearity))},
                            {"end_residual_max", numOrNull(mx(tms[i].quality_end_residual))},
                            {"low_frequency_error_max", numOrNull(mx(tms[i].quality_low_frequency_error))},
+                           {"linear_deviation_max", numOrNull(mx(tms[i].quality_linear_deviation))},
                            {"computed", sweep[i].computed}, {"reused", sweep[i].reused}});
         // the isolated blade at each trim (modal blades): speeds where it is unstable on its own
         ordered_json unstable = ordered_json::array();
@@ -1029,16 +1030,18 @@ void runStudy(const RunOptions& o) {
         }
     }
     r << "\n" << lag_section;
-    r << "## Identification quality\n\n| TM set | method | points computed / reused | max linearity | max end residual | max low-frequency error |\n|---|---|---|---|---|---|\n";
+    r << "## Identification quality\n\n| TM set | method | points computed / reused | max linearity | max end residual | max low-frequency error | max deviation from the linear method |\n|---|---|---|---|---|---|---|\n";
     for (const auto& q : quality) {
         auto f = [&](const char* k) { return q[k].is_null() ? std::string("-") : fmt::format("{:.2e}", q[k].get<double>()); };
-        r << fmt::format("| {} | {} | {} / {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["method"].get<std::string>(), q["computed"].get<std::size_t>(),
-                         q["reused"].get<std::size_t>(), f("linearity_max"), f("end_residual_max"), f("low_frequency_error_max"));
+        r << fmt::format("| {} | {} | {} / {} | {} | {} | {} | {} |\n", q["case"].get<std::string>(), q["method"].get<std::string>(), q["computed"].get<std::size_t>(),
+                         q["reused"].get<std::size_t>(), f("linearity_max"), f("end_residual_max"), f("low_frequency_error_max"), f("linear_deviation_max"));
     }
     r << "\nMethod: pulse (pulse runs and FFT, the thesis' method) or linear (the model linearised about the trim, its transfer "
          "function in the frequency domain: no pulse, so no linearity check and no end residual; README \"Linear TMs\"). "
          "Linearity: relative H change of a half-amplitude theta pulse; end residual: response left in the last pulse width "
-         "relative to its peak; low-frequency error: zero-frequency bin against the quasi-static tilt stiffness (rigid blades).\n\n";
+         "relative to its peak; low-frequency error: zero-frequency bin against the quasi-static tilt stiffness (rigid blades); "
+         "deviation from the linear method (`simulation.cross_check`): the pulse TM's largest distance from the linear TM of "
+         "the same point, relative to each column's largest entry (~3e-4 expected).\n\n";
     {  // blade-alone instability: a finding of its own, not whirl
         r << "## Blade-alone stability\n\nThe isolated blade (hub held, quasi-steady strips) linearised at each trim, from the "
              "modal or chain blade's own eigenvalues (README \"Blade-alone stability\"): a positive real part is an instability of the "

@@ -65,6 +65,9 @@ const Schema& simulationSchema() {
                  "How the TMs are computed: pulse (the thesis' pulse runs and FFT) | linear (the model linearised about "
                  "the trim, its transfer function in the frequency domain on the same frequencies; README \"Linear TMs\")")
             .def("pulse");
+        s.boolean("cross_check", "Pulse-method TM sets: also compute each point by the linear method and report the "
+                                 "largest deviation (quality table; warned above 1e-3; README \"Linear TMs\")")
+            .def(false);
         s.choice("linearity", {"none", "one", "all"},
                  "Half-amplitude theta pulse and the relative H change: at no speed, at the speed nearest V_D, at all")
             .def("one");
@@ -291,6 +294,7 @@ Study loadStudy(const std::string& path) {
     set.sim.n_segments = sr.integer("n_segments");
     set.sim.unsteady_lift = sr.boolean("unsteady_lift");
     set.method = identify::parseTmMethod(sr.text("tm_method"));
+    set.cross_check = sr.boolean("cross_check");
     const identify::LinearityCheck lin = identify::parseLinearityCheck(sr.text("linearity"));
     const std::string trim = r.text("trim");
 

@@ -163,7 +163,8 @@ TEST(LinearTm, RigidQuasiSteadyBladesAreAQuadraticInOmegaWithTheQuasiStaticLimit
 // The pulse method converges to the linear TM: its two errors are the sampling of the pulse (the DFT of the
 // sampled acceleration, O(dt^2)) and the non-linearity of the response (O(amplitude)). At the default pulse both
 // columns lie within 3e-4 of the linear TM; with 8x the samples per width and a fifth of the amplitude (and the
-// integrator tightened so it does not limit) the distance falls by more than 4x, below 1e-4.
+// integrator tightened so it does not limit) the distance falls by more than 4x, below 1e-4. The pulse identification's
+// cross-check (IdentifySettings::cross_check) reports the same distance.
 TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
     IdentifySettings set;
     set.sim.blades = sim::BladeModel::Modal;
@@ -173,7 +174,9 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
     IdentifySettings lin = set;
     lin.method = TmMethod::Linear;
     const PointTM L = identifyPoint(reference(), lin, V, pitch);
-    const PointTM P0 = identifyPoint(reference(), set, V, pitch);
+    IdentifySettings checked = set;
+    checked.cross_check = true;  // the pulse identification's own cross-check against the linear method
+    const PointTM P0 = identifyPoint(reference(), checked, V, pitch);
     IdentifySettings fine = set;
     fine.pulse.samples_per_width = 400;
     fine.pulse.amplitude = 1e-4;
@@ -186,6 +189,11 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
         EXPECT_LT(d1, 1e-4) << kDofNames[j];
         EXPECT_LT(d1, d0 / 4) << kDofNames[j];
     }
+    // the cross-check reports the largest of these deviations over the identified columns (y, theta, mirrored z, psi)
+    double dmax = 0;
+    for (int j : {1, 2, 4, 5}) dmax = std::max(dmax, columnDeviation(P0, L, j));
+    EXPECT_NEAR(P0.linear_deviation, dmax, 1e-12 * dmax);
+    EXPECT_EQ(P1.linear_deviation, -1.0) << "not asked for";
     EXPECT_EQ(L.linear_states, 2 * 3 * reference().n_blades);
     EXPECT_TRUE(std::isnan(L.end_residual)) << "no record, no end residual";
 }

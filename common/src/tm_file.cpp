@@ -62,6 +62,7 @@ void TransferMatrixSet::validate(const std::string& who) const {
     perV(quality_mirror_error, "quality/mirror_error");
     perV(quality_low_frequency_error, "quality/low_frequency_error");
     perV(quality_periodic_remainder, "quality/periodic_remainder");
+    perV(quality_linear_deviation, "quality/linear_deviation");
     if (rotation != "minus_x" && rotation != "plus_x")
         throw Error(fmt::format("{}: rotation must be minus_x or plus_x (got '{}')", who, rotation));
     if (dof_order != "x,y,z,phi,theta,psi")
@@ -360,7 +361,8 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
                           {"end_residual", &tm.quality_end_residual},
                           {"mirror_error", &tm.quality_mirror_error},
                           {"low_frequency_error", &tm.quality_low_frequency_error},
-                          {"periodic_remainder", &tm.quality_periodic_remainder}});
+                          {"periodic_remainder", &tm.quality_periodic_remainder},
+                          {"linear_deviation", &tm.quality_linear_deviation}});
         w.str("format", kFormat);
         w.num("format_version", kFormatVersion);
         w.str("frame", tm.frame);
@@ -470,6 +472,7 @@ TransferMatrixSet readTmFile(const std::string& path) {
     tm.quality_mirror_error = r.optionalPerV("quality", "mirror_error", nV);
     tm.quality_low_frequency_error = r.optionalPerV("quality", "low_frequency_error", nV);
     tm.quality_periodic_remainder = r.optionalPerV("quality", "periodic_remainder", nV);
+    tm.quality_linear_deviation = r.optionalPerV("quality", "linear_deviation", nV);
     tm.frame = r.str("frame");
     tm.units = r.str("units");
     tm.dof_order = r.str("dof_order");

@@ -218,6 +218,7 @@ TransferMatrixSet interpolateV(const TransferMatrixSet& t, const std::vector<dou
     o.quality_mirror_error.clear();
     o.quality_low_frequency_error.clear();
     o.quality_periodic_remainder.clear();
+    o.quality_linear_deviation.clear();
     for (std::size_t n = 0; n < V.size(); ++n) {
         const double v = V[n];
         if (!(v >= 0)) throw Error(fmt::format("interpolate: speeds must be >= 0 (got {:g})", v));

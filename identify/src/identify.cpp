@@ -263,6 +263,23 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
             reduce(res.back(), 0.5 * ps.amplitude, half);
             out.linearity = relDiff(half, col[4]);
         }
+        if (set.cross_check) {
+            // the linear method on the same model and frequencies: per identified column the largest |H_pulse - H_linear|
+            // relative to the column's largest |H_linear| (before the polar-inertia compensation, which both would get)
+            const LinearTm lt = evaluateLinearTm(sim.linearize(set.linear_azimuths), out.freq);
+            out.linear_deviation = 0;
+            for (int j = 0; j < 6; ++j) {
+                if (!out.identified[j]) continue;
+                double num = 0, den = 0;
+                for (std::size_t k = 0; k < nf; ++k)
+                    for (int i = 0; i < 6; ++i) {
+                        const std::complex<double> hl = lt.H[(k * 6 + i) * 6 + j];
+                        num = std::max(num, std::abs(col[j][k * 6 + i] - hl));
+                        den = std::max(den, std::abs(hl));
+                    }
+                if (den > 0) out.linear_deviation = std::max(out.linear_deviation, num / den);
+            }
+        }
     }
     // thesis §3.1.2, keep_polar_inertia: with m_scale the rotor keeps its nominal polar inertia. The Simbody
     // model carries the scaled blades; the difference dIp (either sign, so not a body) is added here as the
@@ -306,6 +323,11 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     if (out.low_frequency_error > 0.02)
         spdlog::warn("identify V = {:.2f} m/s: the zero-frequency limit of H(theta) differs from the quasi-static tilt stiffness by "
                      "{:.2f} % (rigid blades: lengthen the record)", v, 100 * out.low_frequency_error);
+    if (out.linear_deviation > 1e-3)
+        spdlog::warn("identify V = {:.2f} m/s: the pulse TM differs from the linear method's by {:.2e} of a column's largest "
+                     "entry (expected: ~3e-4, the pulse's sampling and amplitude; more: a non-linear response, a record too "
+                     "short for the blade modes' decay, or an unstable blade state)",
+                     v, out.linear_deviation);
     if (out.linearity > 0.005)
         spdlog::warn("identify V = {:.2f} m/s: H changes by {:.2f} % at half amplitude (non-linear response)", v, 100 * out.linearity);
     return out;

@@ -48,6 +48,8 @@ std::string describeCommon(const ConfigSpec& c) {
                          toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
         d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
                                                                      : "; pulse runs minus the steady loads (no reference run)";
+        if (set.cross_check)
+            d += fmt::format("; cross-checked against the linear method ({} azimuths per revolution)", set.linear_azimuths);
     }
     d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
     if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
@@ -128,6 +130,7 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         t.quality_mirror_error.push_back(pts[a].mirror_error >= 0 ? pts[a].mirror_error : NAN);
         t.quality_low_frequency_error.push_back(pts[a].low_frequency_error >= 0 ? pts[a].low_frequency_error : NAN);
         if (c.set.method == TmMethod::Linear) t.quality_periodic_remainder.push_back(pts[a].periodic_remainder);
+        if (c.set.method == TmMethod::Pulse && c.set.cross_check) t.quality_linear_deviation.push_back(pts[a].linear_deviation);
     }
     const sim::PropellerDefinition& p = c.prop;
     t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
@@ -194,7 +197,8 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
     t.quality_mirror_error.clear();
     t.quality_low_frequency_error.clear();
     t.quality_periodic_remainder.clear();
-    const bool linear = !parts.front().quality_periodic_remainder.empty();
+    t.quality_linear_deviation.clear();
+    const bool linear = !parts.front().quality_periodic_remainder.empty(), checked = !parts.front().quality_linear_deviation.empty();
     std::size_t a = 0;
     auto append = [](std::vector<double>& dst, const std::vector<double>& src, std::size_t n) {
         for (std::size_t i = 0; i < n; ++i) dst.push_back(i < src.size() ? src[i] : NAN);
@@ -218,6 +222,7 @@ tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts
         append(t.quality_mirror_error, q.quality_mirror_error, q.nV());
         append(t.quality_low_frequency_error, q.quality_low_frequency_error, q.nV());
         if (linear) append(t.quality_periodic_remainder, q.quality_periodic_remainder, q.nV());
+        if (checked) append(t.quality_linear_deviation, q.quality_linear_deviation, q.nV());
     }
     t.operations.front() = fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(), t.V.back(), t.nV());
     t.inputs = inputs;

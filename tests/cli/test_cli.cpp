@@ -741,13 +741,22 @@ TEST_F(Help, IdentifyByTheLinearMethod) {
         EXPECT_LT(p["mirror_error"].get<double>(), 1e-6) << "axisymmetric: z, psi are the turned y, theta columns " << p;
     }
     EXPECT_TRUE(fs::exists(f));
+    // the pulse method cross-checked against the linear one: the pulse's own error, ~3e-4 of a column's maximum
+    const Result p = run({"identify", prop, "--trim", "windmill", "--v", "142", "--cross-check", "--out",
+                          (tmp.path() / "p.h5").string(), "--json"});
+    ASSERT_EQ(p.code, 0) << p;
+    const json jp = json::parse(p.out);
+    EXPECT_EQ(jp["method"], "pulse");
+    const double dev = jp["points"][0]["linear_deviation"].get<double>();
+    EXPECT_GT(dev, 1e-5) << "the two methods are independent: not equal to round-off";
+    EXPECT_LT(dev, 1e-3);
     const Result b = run({"identify", prop, "--trim", "windmill", "--v", "142", "--method", "fft", "--out", (tmp.path() / "x.h5").string()});
     EXPECT_EQ(b.code, 2) << b;
     EXPECT_NE(b.err.find("--method"), std::string::npos) << b;
     EXPECT_FALSE(fs::exists(tmp.path() / "x.h5"));
     // the options of the pulse runs do not apply to the linear method: refused, not silently ignored
     for (const std::vector<std::string>& extra : {std::vector<std::string>{"--amplitude", "1e-4"}, {"--linearity", "all"},
-                                                  {"--shape", "gaussian"}, {"--accuracy", "1e-6"}}) {
+                                                  {"--shape", "gaussian"}, {"--accuracy", "1e-6"}, {"--cross-check"}}) {
         std::vector<std::string> args = {"identify", prop, "--trim", "windmill", "--v", "142", "--method", "linear",
                                          "--out", (tmp.path() / "y.h5").string()};
         args.insert(args.end(), extra.begin(), extra.end());

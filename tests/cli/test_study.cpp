@@ -532,6 +532,8 @@ TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
             "quick: {speeds: [0.6, 0.8, 1.0, 1.2], record_widths: 50, samples_per_width: 50, n_speeds: 61}\n";
     study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
     study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+    ASSERT_NE(study.find("linearity: one}"), std::string::npos);
+    study.replace(study.find("linearity: one}"), 15, "linearity: one, cross_check: true}");  // the pulse cases checked
     const fs::path out = tmp.path() / "run";
     const Result r = runQuickStudy(tmp.path(), study, out);
     ASSERT_EQ(r.code, 0) << r;
@@ -547,6 +549,9 @@ TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
         const bool linear = c.find("_linear") != std::string::npos;
         EXPECT_EQ(q["method"], linear ? "linear" : "pulse") << q;
         EXPECT_EQ(q["end_residual_max"].is_null(), linear) << "no record in the linear method: " << q;
+        // the pulse cases' cross-check: within 1e-3 of the linear TM (the linear cases have nothing to check)
+        EXPECT_EQ(q["linear_deviation_max"].is_null(), linear) << q;
+        if (!linear) EXPECT_LT(q["linear_deviation_max"].get<double>(), 1e-3) << q;
     }
     const json info = tmInfo(out / "tm/tm_k10_linear.h5", tmp.path()), pinfo = tmInfo(out / "tm/tm_k10.h5", tmp.path());
     EXPECT_NE(info.dump().find("method linear"), std::string::npos) << info.dump().substr(0, 3000);

@@ -10,8 +10,8 @@
 //   /trim/{pitch_075, thrust, torque, power, converged}   [nV] per-V trim results (optional, NaN = none); the
 //                             steady thrust and torque give the flutter equation's steady-load term (model
 //                             key steady_loads: M0_x = -rotationSign * torque)
-//   /quality/{linearity, end_residual, mirror_error, low_frequency_error, periodic_remainder}  [nV] (optional,
-//     NaN = not run)
+//   /quality/{linearity, end_residual, mirror_error, low_frequency_error, periodic_remainder, linear_deviation}
+//     [nV] (optional, NaN = not run)
 //   root attributes: format = "whirl-tm", format_version, frame, units, dof_order, load_order, load_sign,
 //     rotation, omega_rad_s, rho_kg_m3, blade_variant, k_scale, m_scale, n_modes, trim_law, pulse_shape,
 //     pulse_amplitude, pulse_width_s, pulse_samples_per_width, pulse_record_widths, f_max_hz,
@@ -59,6 +59,7 @@ struct TransferMatrixSet {
     std::vector<double> quality_mirror_error;         // mirrored vs identified DOFs, relative
     std::vector<double> quality_low_frequency_error;  // low-frequency limit vs quasi-static, relative
     std::vector<double> quality_periodic_remainder;   // linear method: response at w + k Omega, k != 0, relative
+    std::vector<double> quality_linear_deviation;     // pulse method cross-checked: |H_pulse - H_linear|, relative
 
     // ---- attributes ----
     std::string frame = "P";                       // conventions.hpp kFrameP ("P" or a description of P)

@@ -79,6 +79,9 @@ struct IdentifySettings {
     int threads = 0;             // simulation runs (reference, pulses) in parallel (0 = all cores); results
                                  // do not depend on it
     int linear_azimuths = 8;     // TmMethod::Linear: azimuth samples per revolution of the linearisation
+    // TmMethod::Pulse: also compute the linear method's TM of the same point and report the largest deviation
+    // (PointTM::linear_deviation; warned above 1e-3), an independent check of the pulse identification
+    bool cross_check = false;
 };
 
 // The hub motion of a pulse of the given shape in DOF `dof` (0..5).
@@ -109,6 +112,9 @@ struct PointTM {
     double a_variation = -1;
     int linear_states = 0;
     double linear_max_real = NAN;              // 1/s, largest real part of the linearised blade states (NaN: none)
+    // IdentifySettings::cross_check: largest |H_pulse - H_linear| per identified column / the column's largest
+    // |H_linear|, 0..f_max (-1: not run)
+    double linear_deviation = -1;
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 
