@@ -81,7 +81,7 @@ void addCommon(CLI::App* c, Common& o, bool trim_required) {
     c->add_option("--modes", o.modes, "Blade modes of the modal blade")->check(CLI::Range(1, 30));
     c->add_option("--inflow", o.inflow, "Axial inflow: none (thesis strips) | momentum (annulus BEM, frozen in the time runs)");
     c->add_option("--accuracy", o.accuracy, "RK-Merson integration accuracy")->check(CLI::Range(1e-14, 1e-2));
-    c->add_option("--step", o.step, "Integrator stepping: free (RK-Merson, error-controlled steps) | capped (RK-Merson, steps capped at the output interval) | bdf (SUNDIALS CVODE BDF; rigid and modal blades)");
+    c->add_option("--step", o.step, "Integrator stepping: free (RK-Merson, error-controlled steps) | capped (RK-Merson, steps capped at the output interval) | bdf (SUNDIALS CVODE BDF; rigid, modal and chain blades)");
     o.rho_opt = c->add_option("--rho", o.rho, "Air density (kg/m^3); default: operating.rho of the file");
     c->add_flag("--json", o.json, "JSON summary on stdout");
 }

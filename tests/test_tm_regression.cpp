@@ -170,15 +170,24 @@ TEST(TmRegression, CappedStepsReproduceTheReference) {
 }
 
 // The implicit BDF stepping (SUNDIALS CVODE, StepPolicy::Bdf) at the identification's default accuracy: the same
-// TMs within 1e-4 of each column's maximum, for the modal cases (chain blades: not implemented, refused).
+// TMs within 1e-4 of each column's maximum, for the modal cases (the chain case: the next test).
 TEST(TmRegression, BdfStepsReproduceTheReferenceTm) {
     const auto ref = readReference();
     for (Case c : cases()) {
+        if (c.set.sim.blades == sim::BladeModel::Chain) continue;
         c.set.sim.step = sim::StepPolicy::Bdf;
-        if (c.set.sim.blades == sim::BladeModel::Chain) {
-            EXPECT_THROW(identified(c), std::exception) << c.name;
-            continue;
-        }
+        compare(c, identified(c), ref, 1e-4);
+    }
+}
+
+// Chain blades with BDF steps (their free joint angles and speeds integrated by CVODE, scaled as the modal states,
+// at the identification's default accuracy, identify::identificationAccuracy): the chain12 reference TM within 1e-4
+// of each column's maximum.
+TEST(TmRegression, BdfStepsReproduceTheChainReferenceTm) {
+    const auto ref = readReference();
+    for (Case c : cases()) {
+        if (c.set.sim.blades != sim::BladeModel::Chain) continue;
+        c.set.sim.step = sim::StepPolicy::Bdf;
         compare(c, identified(c), ref, 1e-4);
     }
 }

@@ -68,7 +68,7 @@ sim::SimSettings identificationSimDefaults() {
 }
 
 double identificationAccuracy(const sim::SimSettings& s) {
-    return s.blades == sim::BladeModel::Chain ? std::min(s.accuracy, 1e-8) : s.accuracy;
+    return s.blades == sim::BladeModel::Chain && s.step != sim::StepPolicy::Bdf ? std::min(s.accuracy, 1e-8) : s.accuracy;
 }
 
 const char* toString(PulseShape s) { return s == PulseShape::RaisedCosine ? "raised_cosine" : "gaussian"; }

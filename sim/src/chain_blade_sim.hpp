@@ -27,6 +27,7 @@ public:
 
     int nq() const { return 3 * static_cast<int>(joints_.size()); }
     const ChainBladeData& data() const { return d_; }
+    const std::vector<SimTK::MobilizedBody::Gimbal>& joints() const { return joints_; }  // root first
     // joint angles (torsion, flap, lag per joint, root first); setJointAngles also zeroes the joint speeds
     void setJointAngles(SimTK::State& s, const std::vector<double>& q) const;
     std::vector<double> jointAngles(const SimTK::State& s) const;

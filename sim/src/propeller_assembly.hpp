@@ -103,6 +103,10 @@ public:
     }
     int nLag() const { return set_.unsteady_lift ? 2 * static_cast<int>(d_.strips.size()) : 0; }
     bool hasStates() const { return d_.n_modes + nLag() > 0; }
+    // the force's z states (modal coordinates, their rates, lag states): numZ() entries from firstZ() of the
+    // GeneralForceSubsystem's z (after realizeTopology)
+    int firstZ() const { return hasStates() ? static_cast<int>(zstart_) : 0; }
+    int numZ() const { return 2 * d_.n_modes + nLag(); }
     // steady angle of attack of each strip: reference of the lag states
     void setAlphaRef(std::vector<double> a) { alpha_ref_ = std::move(a); }
     // Inflow::Momentum: the frozen induced axial velocity v_i of each strip (m/s, fixed in the blade frame

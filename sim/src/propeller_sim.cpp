@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -464,7 +465,131 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
 }
 
 namespace {
-// CVODE (SUNDIALS 6) on the Z states of a System whose q and u are all prescribed (StepPolicy::Bdf).
+// The states CVODE integrates (StepPolicy::Bdf): the free entries of the System's Y = [q u z], everything but the
+// prescribed carrier (Bushing) and hub (Pin): the chain blades' joint angles (rad) and joint speeds (rad/s), the
+// modal blades' z states (modal coordinates, rates and lag states, already scaled: SimSettings::eta_unit,
+// alpha_unit). The joint angles and speeds are scaled alike, x = (y - y_steady) / eta_unit, y_steady the
+// state the run starts from (the steady state), so that the tolerances apply to the response as they do to the
+// modal states (unscaled, the steady joint angles would set the relative tolerance). Ordered blade by blade,
+// `block` states per blade: under the prescribed hub motion the blades are dynamically independent, so the
+// Jacobian of the right-hand side is block diagonal, `blocks` blocks of block x block.
+struct FreeStates {
+    std::vector<int> y;          // Y index of each CVODE state
+    std::vector<double> ref;     // x = (Y[y] - ref) / unit
+    std::vector<double> unit;
+    // the difference-quotient increment's floor sqrt(uround) typ (scaled units): joint angles the largest steady
+    // joint angle of the blade, joint speeds that times the rotor speed; z states 0 (CVODE's own increment)
+    std::vector<double> typ;
+    int blocks = 0, block = 0;
+};
+
+FreeStates freeStates(const PropellerSystem& b, double joint_unit, double omega) {
+    const State& s = b.state;
+    const SubsystemIndex ms = b.matter.getMySubsystemIndex(), fs = b.forces.getMySubsystemIndex();
+    const int yq = s.getQStart() + s.getQStart(ms), yu = s.getUStart() + s.getUStart(ms), yz = s.getZStart() + s.getZStart(fs);
+    FreeStates f;
+    auto add = [&](int y, bool scaled) {
+        f.y.push_back(y);
+        f.ref.push_back(scaled ? s.getY()[y] : 0.0);
+        f.unit.push_back(scaled ? joint_unit : 1.0);
+    };
+    for (const auto& c : b.prop->chain) {
+        double qmax = 0;
+        for (const auto& j : c->joints())
+            for (int a = 0; a < j.getNumQ(s); ++a) {
+                add(yq + j.getFirstQIndex(s) + a, true);
+                qmax = std::max(qmax, std::abs(f.ref.back()));
+            }
+        f.typ.resize(f.y.size(), qmax / joint_unit);
+        for (const auto& j : c->joints())
+            for (int a = 0; a < j.getNumU(s); ++a) add(yu + j.getFirstUIndex(s) + a, true);
+        f.typ.resize(f.y.size(), std::abs(omega) * qmax / joint_unit);
+    }
+    for (const auto* bf : b.prop->force)
+        for (int k = 0; k < bf->numZ(); ++k) add(yz + bf->firstZ() + k, false);
+    f.typ.resize(f.y.size(), 0.0);
+    // every free entry exactly once: all of Y but the carrier's and the hub's q and u
+    const int n_free = s.getNY() - b.carrier.getNumQ(s) - b.carrier.getNumU(s) - b.prop->hub.getNumQ(s) - b.prop->hub.getNumU(s);
+    std::vector<int> sorted = f.y;
+    std::sort(sorted.begin(), sorted.end());
+    if (static_cast<int>(f.y.size()) != n_free || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        throw Error(fmt::format("the BDF step policy found {} blade states of {} free ones", f.y.size(), n_free));
+    const int nb = static_cast<int>(b.prop->chain.empty() ? b.prop->force.size() : b.prop->chain.size());
+    const int n = static_cast<int>(f.y.size());
+    f.blocks = nb > 0 && n % nb == 0 ? nb : 1;  // (1: one dense block, CVODE's own Jacobian)
+    f.block = n / f.blocks;
+    return f;
+}
+
+// A direct linear solver for CVODE's Newton matrix I - gamma J with J block diagonal (FreeStates): each diagonal
+// block of the dense matrix factorized by LU with partial pivoting, the entries outside the blocks ignored (zero).
+struct BlockLu {
+    int blocks = 0, m = 0, n = 0;
+    std::vector<double> lu;  // block b: m x m, column-major, at b m^2
+    std::vector<int> piv;
+
+    static BlockLu* of(SUNLinearSolver S) { return static_cast<BlockLu*>(S->content); }
+    static SUNLinearSolver_Type type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+    static SUNLinearSolver_ID id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+    static int setup(SUNLinearSolver S, SUNMatrix A) {
+        BlockLu& L = *of(S);
+        const int m = L.m;
+        const sunrealtype* a = SUNDenseMatrix_Data(A);  // column-major, n x n
+        for (int b = 0; b < L.blocks; ++b) {
+            double* c = &L.lu[static_cast<std::size_t>(b) * m * m];
+            int* p = &L.piv[static_cast<std::size_t>(b) * m];
+            const int o = b * m;
+            for (int j = 0; j < m; ++j)
+                for (int i = 0; i < m; ++i) c[j * m + i] = a[static_cast<std::size_t>(o + j) * L.n + o + i];
+            for (int k = 0; k < m; ++k) {
+                int r = k;
+                for (int i = k + 1; i < m; ++i)
+                    if (std::abs(c[k * m + i]) > std::abs(c[k * m + r])) r = i;
+                p[k] = r;
+                if (c[k * m + r] == 0.0) return SUNLS_LUFACT_FAIL;
+                if (r != k)
+                    for (int j = 0; j < m; ++j) std::swap(c[j * m + k], c[j * m + r]);
+                const double inv = 1.0 / c[k * m + k];
+                for (int i = k + 1; i < m; ++i) c[k * m + i] *= inv;
+                for (int j = k + 1; j < m; ++j) {
+                    const double f = c[j * m + k];
+                    if (f != 0.0)
+                        for (int i = k + 1; i < m; ++i) c[j * m + i] -= c[k * m + i] * f;
+                }
+            }
+        }
+        return SUNLS_SUCCESS;
+    }
+    static int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector rhs, sunrealtype) {
+        BlockLu& L = *of(S);
+        const int m = L.m;
+        N_VScale(1.0, rhs, x);
+        sunrealtype* v = N_VGetArrayPointer(x);
+        for (int b = 0; b < L.blocks; ++b) {
+            const double* c = &L.lu[static_cast<std::size_t>(b) * m * m];
+            const int* p = &L.piv[static_cast<std::size_t>(b) * m];
+            double* y = v + b * m;
+            for (int k = 0; k < m; ++k) std::swap(y[k], y[p[k]]);  // the row swaps (whole rows, L included)
+            for (int k = 0; k < m; ++k)                              // L (unit diagonal)
+                for (int i = k + 1; i < m; ++i) y[i] -= c[k * m + i] * y[k];
+            for (int k = m - 1; k >= 0; --k) {  // U
+                y[k] /= c[k * m + k];
+                for (int i = 0; i < k; ++i) y[i] -= c[k * m + i] * y[k];
+            }
+        }
+        return SUNLS_SUCCESS;
+    }
+    static int free(SUNLinearSolver S) {
+        delete of(S);
+        S->content = nullptr;
+        SUNLinSolFreeEmpty(S);
+        return 0;
+    }
+};
+
+// CVODE (SUNDIALS 6) BDF on the free states (FreeStates) of a System whose carrier and hub are prescribed
+// (StepPolicy::Bdf). The Newton matrix from a block-diagonal difference-quotient Jacobian: column k of every
+// blade's block in one right-hand side (`block` evaluations per Jacobian instead of one per state).
 struct CvodeRun {
     SUNContext ctx = nullptr;
     void* mem = nullptr;
@@ -473,6 +598,8 @@ struct CvodeRun {
     SUNLinearSolver ls = nullptr;
     const MultibodySystem* system = nullptr;
     State* s = nullptr;
+    FreeStates free;
+    long jac_rhs = 0;   // right-hand sides of the Jacobians
     std::string error;  // an exception thrown inside the right-hand side
     ~CvodeRun() {
         if (ls) SUNLinSolFree(ls);
@@ -481,12 +608,12 @@ struct CvodeRun {
         if (mem) CVodeFree(&mem);
         if (ctx) SUNContext_Free(&ctx);
     }
-    // the state at time t with the Z values of v, prescribed and realized to Acceleration
+    // the state at time t with the free entries of v, prescribed and realized to Acceleration
     void load(double t, N_Vector v) const {
         s->setTime(t);
-        Vector& z = s->updZ();
+        Vector& Y = s->updY();
         const sunrealtype* d = N_VGetArrayPointer(v);
-        for (int k = 0; k < z.size(); ++k) z[k] = d[k];
+        for (std::size_t k = 0; k < free.y.size(); ++k) Y[free.y[k]] = free.ref[k] + free.unit[k] * d[k];
         system->prescribe(*s);
         system->realize(*s, Stage::Acceleration);
     }
@@ -494,33 +621,94 @@ struct CvodeRun {
         auto* r = static_cast<CvodeRun*>(user);
         try {
             r->load(t, v);
-            const Vector& zd = r->s->getZDot();
+            const Vector& yd = r->s->getYDot();
             sunrealtype* o = N_VGetArrayPointer(vdot);
-            for (int k = 0; k < zd.size(); ++k) o[k] = zd[k];
+            for (std::size_t k = 0; k < r->free.y.size(); ++k) o[k] = yd[r->free.y[k]] / r->free.unit[k];
             return 0;
         } catch (const std::exception& e) {
             r->error = e.what();
             return -1;
         }
     }
+    // The block-diagonal Jacobian by forward differences, the increments those of CVODE's own dense difference
+    // quotient (cvLsDenseDQJac), max(sqrt(uround) |x_j|, min_inc / w_j) with w the error weights, but at least
+    // sqrt(uround) typ_j: the scaled chain states are deviations from the steady state, and an increment set by
+    // them alone would vanish in the round-off of the joint angles themselves.
+    static int jac(sunrealtype t, N_Vector v, N_Vector fv, SUNMatrix J, void* user, N_Vector tmp1, N_Vector tmp2,
+                   N_Vector tmp3) {
+        auto* r = static_cast<CvodeRun*>(user);
+        const int n = static_cast<int>(r->free.y.size()), m = r->free.block, nb = r->free.blocks;
+        if (CVodeGetErrWeights(r->mem, tmp1) < 0) return -1;
+        sunrealtype h = 0;
+        CVodeGetCurrentStep(r->mem, &h);
+        const sunrealtype uround = std::numeric_limits<sunrealtype>::epsilon(), srur = std::sqrt(uround);
+        const sunrealtype fnorm = N_VWrmsNorm(fv, tmp1);
+        const sunrealtype min_inc = fnorm != 0 ? 1000 * std::abs(h) * uround * n * fnorm : 1.0;
+        const sunrealtype* w = N_VGetArrayPointer(tmp1);
+        const sunrealtype* y0 = N_VGetArrayPointer(v);
+        const sunrealtype* f0 = N_VGetArrayPointer(fv);
+        N_VScale(1.0, v, tmp2);
+        sunrealtype* yp = N_VGetArrayPointer(tmp2);
+        const sunrealtype* fp = N_VGetArrayPointer(tmp3);
+        SUNMatZero(J);
+        sunrealtype* a = SUNDenseMatrix_Data(J);  // column-major
+        std::vector<sunrealtype> inc(nb);
+        for (int k = 0; k < m; ++k) {
+            for (int b = 0; b < nb; ++b) {
+                const int j = b * m + k;
+                inc[b] = std::max({srur * std::abs(y0[j]), min_inc / w[j], srur * r->free.typ[j]});
+                yp[j] = y0[j] + inc[b];
+                inc[b] = yp[j] - y0[j];
+            }
+            const int flag = rhs(t, tmp2, tmp3, user);
+            ++r->jac_rhs;
+            if (flag != 0) return flag;
+            for (int b = 0; b < nb; ++b) {
+                const int j = b * m + k;
+                for (int i = b * m; i < (b + 1) * m; ++i) a[static_cast<std::size_t>(j) * n + i] = (fp[i] - f0[i]) / inc[b];
+                yp[j] = y0[j];
+            }
+        }
+        return 0;
+    }
     void check(int flag, const char* what) const {
         if (flag < 0)
             throw Error(fmt::format("CVODE (BDF) {} failed (flag {}){}", what, flag, error.empty() ? "" : ": " + error));
     }
+    // the relative and absolute tolerances = accuracy, on the scaled states (FreeStates)
     void init(double t0, double accuracy) {
-        const int nz = s->getNZ();
+        const int n = static_cast<int>(free.y.size());
         if (SUNContext_Create(nullptr, &ctx) != 0) throw Error("CVODE: cannot create SUNContext");
-        y = N_VNew_Serial(nz, ctx);
+        y = N_VNew_Serial(n, ctx);
         sunrealtype* d = N_VGetArrayPointer(y);
-        for (int k = 0; k < nz; ++k) d[k] = s->getZ()[k];
+        for (int k = 0; k < n; ++k) d[k] = (s->getY()[free.y[k]] - free.ref[k]) / free.unit[k];
         mem = CVodeCreate(CV_BDF, ctx);
         if (!mem) throw Error("CVODE: cannot create the integrator");
         check(CVodeInit(mem, rhs, t0, y), "initialisation");
         check(CVodeSetUserData(mem, this), "user data");
         check(CVodeSStolerances(mem, accuracy, accuracy), "tolerances");
-        A = SUNDenseMatrix(nz, nz, ctx);
-        ls = SUNLinSol_Dense(y, A, ctx);
+        A = SUNDenseMatrix(n, n, ctx);
+        const bool blocked = free.blocks > 1;
+        if (blocked) {
+            ls = SUNLinSolNewEmpty(ctx);
+            if (!ls) throw Error("CVODE: cannot create the linear solver");
+            auto* L = new BlockLu;
+            L->blocks = free.blocks;
+            L->m = free.block;
+            L->n = n;
+            L->lu.resize(static_cast<std::size_t>(free.blocks) * free.block * free.block);
+            L->piv.resize(static_cast<std::size_t>(free.blocks) * free.block);
+            ls->content = L;
+            ls->ops->gettype = BlockLu::type;
+            ls->ops->getid = BlockLu::id;
+            ls->ops->setup = BlockLu::setup;
+            ls->ops->solve = BlockLu::solve;
+            ls->ops->free = BlockLu::free;
+        } else {
+            ls = SUNLinSol_Dense(y, A, ctx);
+        }
         check(CVodeSetLinearSolver(mem, ls, A), "linear solver");
+        if (blocked) check(CVodeSetJacFn(mem, jac), "Jacobian");
         check(CVodeSetMaxNumSteps(mem, 10000000), "step limit");
     }
 };
@@ -566,7 +754,6 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                 return;
             }
             if (m.set.step == StepPolicy::Bdf) {
-                if (cd) throw Error("the step policy bdf (--step bdf, SUNDIALS CVODE) is implemented for rigid and modal blades, not for chain blades");
                 const std::vector<double>& br = motion.breaks;
                 const double t_last = t_first + (ns - 1) * dt_out, eps = 1e-14 * std::max(1.0, t_last);
                 std::size_t piece = 0;
@@ -576,8 +763,20 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                 CvodeRun cv;
                 cv.system = &b.system;
                 cv.s = &sc;
+                cv.free = freeStates(b, m.set.eta_unit, m.prop.omega);
                 cv.init(b.state.getTime(), m.set.accuracy);
                 N_Vector yout = N_VClone(cv.y);
+                SimulationStats cv_stats;  // this run's CVODE counters, summed over the smooth pieces
+                auto addCvodeStats = [&]() {
+                    long nst = 0, nfe = 0, nfels = 0, netf = 0;
+                    CVodeGetNumSteps(cv.mem, &nst);
+                    CVodeGetNumRhsEvals(cv.mem, &nfe);
+                    CVodeGetNumLinRhsEvals(cv.mem, &nfels);
+                    CVodeGetNumErrTestFails(cv.mem, &netf);
+                    cv_stats.steps += nst;
+                    cv_stats.attempts += nst + netf;
+                    cv_stats.realizations += nfe + nfels;
+                };
                 double t = b.state.getTime();
                 long samples = 0;
                 int i = 0;
@@ -599,18 +798,15 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                     if (t < limit - eps) cv.check(CVode(cv.mem, limit, yout, &t, CV_NORMAL), "step to a break");
                     ++piece;  // the next smooth piece of the motion starts afresh at the break
                     b.setPiece(static_cast<int>(piece));
+                    addCvodeStats();  // (CVodeReInit zeroes CVODE's counters)
                     cv.check(CVodeReInit(cv.mem, t, yout), "restart at a break");
                 }
-                long nst = 0, nfe = 0, nfels = 0, netf = 0;
-                CVodeGetNumSteps(cv.mem, &nst);
-                CVodeGetNumRhsEvals(cv.mem, &nfe);
-                CVodeGetNumLinRhsEvals(cv.mem, &nfels);
-                CVodeGetNumErrTestFails(cv.mem, &netf);
+                addCvodeStats();
                 N_VDestroy(yout);
                 std::lock_guard<std::mutex> lock(stats_mutex);
-                acc_stats.steps += nst;
-                acc_stats.attempts += nst + netf;
-                acc_stats.realizations += nfe + nfels + samples;
+                acc_stats.steps += cv_stats.steps;
+                acc_stats.attempts += cv_stats.attempts;
+                acc_stats.realizations += cv_stats.realizations + cv.jac_rhs + samples;
                 return;
             }
             RungeKuttaMersonIntegrator integ(b.system);

@@ -49,7 +49,8 @@ struct PulseSettings {
 // Chain blades integrate their joint angles unscaled (modal and lag states are scaled by eta_unit, alpha_unit), so
 // the identification runs them at min(accuracy, 1e-8): at 1e-4 their TM moves by 4 %, at 1e-6 by 1.9e-4 of the
 // column maximum (tests/test_tm_regression.cpp); their steps are limited by stability, not accuracy, so 1e-8 costs
-// about what 1e-6 does.
+// about what 1e-6 does. With StepPolicy::Bdf the chain's joint angles and speeds are scaled like the modal states
+// (sim::StepPolicy), so chain blades there keep the accuracy as given.
 sim::SimSettings identificationSimDefaults();
 double identificationAccuracy(const sim::SimSettings& s);  // the accuracy identifyPoint integrates at
 

@@ -73,11 +73,15 @@ Inflow parseInflow(const std::string& s);  // throws InputError (key --inflow)
 //           (HubMotion::breaks); the loads at the output times from the integrator's interpolated states.
 //   Capped: the step capped at the output interval and a stop at every output time (Whirl's integration
 //           before the free stepping; several times slower, kept for the benchmarks' comparison).
-//   Bdf:    instead of RK-Merson, SUNDIALS CVODE's BDF method (variable order 1-5, Newton with a dense
-//           finite-difference Jacobian) on the blade states (the modal coordinates and lag states; the hub motion
-//           is prescribed), relative and absolute tolerance = accuracy on the scaled states, exact stops at the
-//           breaks, the loads at the output times from CVODE's interpolant. Implicit: its step is not limited by
-//           the stability of the highest blade mode. Rigid and modal blades (chain blades: whirl::Error).
+//   Bdf:    instead of RK-Merson, SUNDIALS CVODE's BDF method (variable order 1-5, Newton) on the free blade
+//           states (the hub motion is prescribed): the modal coordinates and lag states, or the chain blades' joint
+//           angles and speeds, these scaled as (y - y_steady) / eta_unit; relative and absolute tolerance = accuracy
+//           on the scaled states, exact stops at the breaks, the loads at the output times from CVODE's
+//           interpolant. The blades being independent, the Jacobian is block diagonal, one block per blade, by
+//           forward differences of one column of every block at once (one right-hand side per blade state), and
+//           the Newton matrix is factorized block by block. Implicit: its step is not limited by the stability of
+//           the highest blade mode. Rigid, modal and chain blades (chain blades: not faster than free steps, see
+//           README "Performance").
 enum class StepPolicy { Free, Capped, Bdf };
 const char* toString(StepPolicy p);         // "free" | "capped" | "bdf"
 StepPolicy parseStepPolicy(const std::string& s);  // throws InputError (key --step)
