@@ -7,7 +7,9 @@
 //   * a full modal TM set of one configuration: 25 speeds 0.2..1.4 V_D, windmilling trim, reference + y + theta
 //     pulse runs per speed (identify::runSweep into a fresh folder), with --jobs 1 and --jobs 2 (the old settings
 //     with --jobs 2 only: a minute more);
-// and the ratios; and the same with the implicit BDF stepping (SUNDIALS CVODE, StepPolicy::Bdf, accuracy 1e-4).
+// and the ratios; and the same with the implicit BDF stepping (SUNDIALS CVODE, StepPolicy::Bdf, accuracy 1e-4);
+//   * one chain-blade pulse run (12 segments, 0.4 s simulated, one core): free RK-Merson steps at 1e-8 against BDF
+//     at 1e-4 (scaled states), CPU s per simulated s, steps and realizations (right-hand sides), in the same run.
 // Goals: a pulse run >= 10x real time, the full set < 10 s on 2 cores, speed-up 1 -> 2 jobs >= 1.8.
 #include <benchmark/benchmark.h>
 
@@ -85,6 +87,45 @@ void BM_ModalPulseRun(benchmark::State& st) {
     wall()["pulse" + std::to_string(n_modes) + policy(old)] = cpu / n;
 }
 
+// One chain-blade pulse run (12 segments, theta pulse of the default shape, 12 widths = 0.4 s simulated, the
+// regression test's chain case: V = 142 m/s, pitch_075 = 41 deg), one core, at the identification's accuracy
+// (identify::identificationAccuracy: free steps 1e-8, BDF 1e-4 on its scaled states). args: variant (0: free
+// RK-Merson steps, 2: BDF)
+void BM_ChainPulseRun(benchmark::State& st) {
+    const int variant = static_cast<int>(st.range(0));
+    sim::SimSettings s = identify::identificationSimDefaults();
+    s.blades = sim::BladeModel::Chain;
+    s.n_segments = 12;
+    s.rho = reference().operating.rho;
+    s.v = 142.0;
+    s.pitch_075 = 41 * kDegToRad;
+    s.threads = 1;
+    if (variant == 2) s.step = sim::StepPolicy::Bdf;
+    s.accuracy = identify::identificationAccuracy(s);  // free steps 1e-8 (unscaled joint states), BDF 1e-4 (scaled)
+    sim::PropellerSimulation sim(reference(), s);
+    sim.solveSteady();
+    identify::PulseSettings ps;
+    ps.record_widths = 12;
+    double cpu = 0;
+    int n = 0;
+    sim::SimulationStats stats;
+    for (auto _ : st) {
+        const std::clock_t c0 = std::clock();
+        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
+        benchmark::DoNotOptimize(r.data());
+        cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
+        ++n;
+    }
+    st.counters["simulated_s"] = ps.record();
+    st.counters["cpu_per_sim_s"] = cpu / n / ps.record();
+    st.counters["steps"] = static_cast<double>(stats.steps);
+    st.counters["attempts"] = static_cast<double>(stats.attempts);
+    st.counters["realizations"] = static_cast<double>(stats.realizations);
+    wall()["chain" + policy(variant)] = cpu / n / ps.record();
+    wall()["chainsteps" + policy(variant)] = static_cast<double>(stats.steps);
+    wall()["chainrhs" + policy(variant)] = static_cast<double>(stats.realizations);
+}
+
 // args: jobs, variant
 void BM_FullModalTmSet(benchmark::State& st) {
     const int jobs = static_cast<int>(st.range(0));
@@ -110,6 +151,7 @@ void BM_FullModalTmSet(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_ModalPulseRun)->Args({3, 1})->Args({3, 0})->Args({3, 2})->Args({6, 1})->Args({6, 0})->Args({6, 2})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ChainPulseRun)->Arg(0)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_FullModalTmSet)->Args({1, 0})->Args({2, 0})->Args({2, 1})->Args({1, 2})->Args({2, 2})->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 int main(int argc, char** argv) {
@@ -130,6 +172,11 @@ int main(int argc, char** argv) {
                             T / c, b / c);
             }
         }
+    if (m.count("chainnew") && m.count("chainbdf"))
+        std::printf("chain pulse run, 12 segments, one core: free RK-Merson (1e-8) %.2f CPU s per simulated s (%.0f steps, "
+                    "%.0f realizations), BDF (1e-4) %.2f (%.0f steps, %.0f realizations incl. Jacobians), free/BDF %.2f (goal >= 5)\n",
+                    m["chainnew"], m["chainstepsnew"], m["chainrhsnew"], m["chainbdf"], m["chainstepsbdf"], m["chainrhsbdf"],
+                    m["chainnew"] / m["chainbdf"]);
     if (m.count("jobs1new") && m.count("jobs2new")) {
         std::printf("full modal TM set (25 V x 3 runs), new: jobs 1 %.1f s, jobs 2 %.1f s wall (goal < 10 s), speed-up %.2f (goal >= 1.8)",
                     m["jobs1new"], m["jobs2new"], m["jobs1new"] / m["jobs2new"]);
