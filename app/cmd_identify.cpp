@@ -32,7 +32,7 @@ using namespace whirl::sim;
 using namespace whirl::identify;
 
 struct IdentifyOptions {
-    std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one", method = "pulse";
+    std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one", method = "pulse", step = "free";
     SpeedOptions speeds;
     double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
@@ -57,6 +57,7 @@ void runIdentify(const IdentifyOptions& o) {
     else throw InputError("command line", 0, "--blades", "must be one of rigid|modal|chain", o.blades);
     set.sim.n_modes = o.modes;
     set.sim.accuracy = o.accuracy;
+    set.sim.step = parseStepPolicy(o.step);
     set.sim.rho = o.rho_opt->count() ? o.rho : p.operating.rho;
     if (!(set.sim.rho >= 0)) throw InputError("command line", 0, "--rho", "air density must be >= 0", fmt::format("{:g}", set.sim.rho));
     try {
@@ -210,6 +211,9 @@ void registerIdentifyCommands(CLI::App& app) {
                       "Output samples per pulse width (thesis: 402 fixed steps)")
             ->check(CLI::Range(8, 100000));
         o->pulse_only.push_back(c->add_option("--shape", o->shape, "Pulse shape raised_cosine | gaussian"));
+        o->pulse_only.push_back(c->add_option("--step", o->step,
+                                              "Integrator of the pulse runs: free (RK-Merson) | bdf (SUNDIALS CVODE BDF) | "
+                                              "capped (RK-Merson, steps capped at the sample interval)"));
         o->pulse_only.push_back(c->add_option("--accuracy", o->accuracy, "RK-Merson accuracy (free steps; chain blades at most 1e-8)")->check(CLI::Range(1e-14, 1e-2)));
         c->add_flag("--all-dofs", o->all_dofs, "Excite all six DOFs (no mirroring) and report the mirror error");
         c->add_flag("--axial", o->axial, "Also identify the x and phi columns");

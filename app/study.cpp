@@ -57,7 +57,11 @@ const Schema& simulationSchema() {
     static const Schema s = [] {
         Schema s("simulation", "Simbody propeller settings shared by the cases (sim/propeller_sim.hpp).");
         s.real("rho", "kg/m^3", "Air density; default: the propeller file's operating.rho").nonNegative();
-        s.real("accuracy", "-", "RK-Merson accuracy of the identification (free steps; chain blades at most 1e-8; README \"Performance\")").def(identify::identificationSimDefaults().accuracy).positive().atMost(1e-2);
+        s.real("accuracy", "-", "Integrator accuracy of the identification (RK-Merson free steps: chain blades at most 1e-8; README \"Performance\")").def(identify::identificationSimDefaults().accuracy).positive().atMost(1e-2);
+        s.choice("step", {"free", "bdf"},
+                 "Integrator of the pulse runs: free (RK-Merson, error-controlled steps) | bdf (SUNDIALS CVODE BDF; README "
+                 "\"Performance\")")
+            .def("free");
         s.integer("n_modes", "Blade modes of modal blades (thesis: 3)").def(3.0).atLeast(1).atMost(30);
         s.integer("n_segments", "Segments of chain blades").def(12.0).atLeast(2).atMost(100);
         s.boolean("unsteady_lift", "Jones two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)").def(false);
@@ -290,6 +294,7 @@ Study loadStudy(const std::string& path) {
     set.pulse.record_widths = pr.integer("record_widths");
     set.sim.rho = sr.has("rho") ? sr.real("rho") : prop.operating.rho;
     set.sim.accuracy = sr.real("accuracy");
+    set.sim.step = sim::parseStepPolicy(sr.text("step"));
     set.sim.n_modes = sr.integer("n_modes");
     set.sim.n_segments = sr.integer("n_segments");
     set.sim.unsteady_lift = sr.boolean("unsteady_lift");

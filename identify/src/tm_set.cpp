@@ -38,11 +38,12 @@ std::string describeCommon(const ConfigSpec& c) {
                          "Hz, {} samples per width",
                          set.linear_azimuths, p.record_widths, p.f_max, p.samples_per_width);
     } else {
-        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; RK-Merson accuracy {:.17g}, eta_unit {:.17g}, "
+        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; {} accuracy {:.17g}, eta_unit {:.17g}, "
                          "alpha_unit {:.17g}, {}",
-                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", identificationAccuracy(s),
-                         s.eta_unit, s.alpha_unit,
+                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off",
+                         s.step == sim::StepPolicy::Bdf ? "CVODE BDF" : "RK-Merson", identificationAccuracy(s), s.eta_unit, s.alpha_unit,
                          s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
+                         : s.step == sim::StepPolicy::Bdf  ? "BDF steps, exact stops at the pulse edges, samples by CVODE's interpolant"
                                                            : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
         d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
                          toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);

@@ -721,6 +721,22 @@ TEST_F(Help, SpeedOptionsHaveOneMeaningAndImplausibleSpeedsAreRefused) {
     EXPECT_NE(e.err.find("only one of"), std::string::npos) << e;
 }
 
+// `whirl identify --step bdf`: the pulse runs by SUNDIALS CVODE's BDF method, recorded in the TM file's inputs (the
+// integrator is part of the provenance); the TM agrees with the RK-Merson one (README "Performance").
+TEST_F(Help, IdentifyStepPolicyIsRecorded) {
+    const std::string prop = kSource + "/models/propeller.yaml";
+    const fs::path f = tmp.path() / "bdf.h5";
+    const Result a = run({"identify", prop, "--trim", "windmill", "--v", "142", "--step", "bdf", "--cross-check", "--out", f.string(), "--json"});
+    ASSERT_EQ(a.code, 0) << a;
+    EXPECT_LT(json::parse(a.out)["points"][0]["linear_deviation"].get<double>(), 1e-3) << a.out;
+    const Result i = run({"tm", "info", f.string()});
+    ASSERT_EQ(i.code, 0) << i;
+    EXPECT_NE(json::parse(i.out)["inputs"].get<std::string>().find("CVODE BDF accuracy"), std::string::npos) << i.out;
+    const Result b = run({"identify", prop, "--trim", "windmill", "--v", "142", "--step", "rk4", "--out", (tmp.path() / "x.h5").string()});
+    EXPECT_EQ(b.code, 2) << b;
+    EXPECT_NE(b.err.find("--step"), std::string::npos) << b;
+}
+
 // `whirl identify --method linear`: the TM of the linearised model (README "Linear TMs"), reported per point with its
 // multiblade check and its states (3 modes x 2 x 5 blades); no record, so no end residual; a bad method exits 2.
 TEST_F(Help, IdentifyByTheLinearMethod) {
@@ -756,7 +772,8 @@ TEST_F(Help, IdentifyByTheLinearMethod) {
     EXPECT_FALSE(fs::exists(tmp.path() / "x.h5"));
     // the options of the pulse runs do not apply to the linear method: refused, not silently ignored
     for (const std::vector<std::string>& extra : {std::vector<std::string>{"--amplitude", "1e-4"}, {"--linearity", "all"},
-                                                  {"--shape", "gaussian"}, {"--accuracy", "1e-6"}, {"--cross-check"}}) {
+                                                  {"--shape", "gaussian"}, {"--accuracy", "1e-6"}, {"--cross-check"},
+                                                  {"--step", "bdf"}}) {
         std::vector<std::string> args = {"identify", prop, "--trim", "windmill", "--v", "142", "--method", "linear",
                                          "--out", (tmp.path() / "y.h5").string()};
         args.insert(args.end(), extra.begin(), extra.end());
