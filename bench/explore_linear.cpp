@@ -14,15 +14,6 @@
 using namespace whirl;
 
 namespace {
-double columnDeviation(const identify::PointTM& a, const identify::PointTM& b, int j) {
-    double num = 0, den = 0;
-    for (std::size_t k = 0; k < b.freq.size() && b.freq[k] <= 30.0 + 1e-9; ++k)
-        for (int i = 0; i < 6; ++i) {
-            num = std::max(num, std::abs(a.at(k, i, j) - b.at(k, i, j)));
-            den = std::max(den, std::abs(b.at(k, i, j)));
-        }
-    return num / den;
-}
 double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 }  // namespace
 
@@ -59,7 +50,7 @@ int main(int argc, char** argv) {
         const identify::PointTM lin = identify::identifyPoint(p, set, V, pitch);
         const double tl = cpu() - c0;
         std::printf("%-34s pulse vs linear: y %.3e  theta %.3e   (CPU s: pulse %.3f, linear %.3f; end residual %.1e)\n", s.what,
-                    columnDeviation(pulse, lin, 1), columnDeviation(pulse, lin, 4), tp, tl, pulse.end_residual);
+                    tmColumnDeviation(pulse, lin, 1), tmColumnDeviation(pulse, lin, 4), tp, tl, pulse.end_residual);
         std::fflush(stdout);
     }
     return 0;

@@ -13,18 +13,6 @@
 
 using namespace whirl;
 
-namespace {
-double columnDeviation(const identify::PointTM& a, const identify::PointTM& b, int j) {
-    double num = 0, den = 0;
-    for (std::size_t k = 0; k < b.freq.size() && b.freq[k] <= 30.0 + 1e-9; ++k)
-        for (int i = 0; i < 6; ++i) {
-            num = std::max(num, std::abs(a.at(k, i, j) - b.at(k, i, j)));
-            den = std::max(den, std::abs(b.at(k, i, j)));
-        }
-    return num / den;
-}
-}  // namespace
-
 int main(int argc, char** argv) {
     const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     const double V = 142.0, pitch = 41 * kDegToRad;
@@ -66,7 +54,7 @@ int main(int argc, char** argv) {
             std::printf("modes %d, %s, accuracy %.0e: pulse run %.3f s CPU (%.1fx real time), %ld steps, %ld rejected, %ld "
                         "realizations; reference run %.3f s CPU, %ld steps; TM vs capped 1e-6: y %.2e, theta %.2e\n",
                         n, sim::toString(st.step), st.accuracy, cpu, ps.record() / cpu, stats.steps, stats.attempts - stats.steps,
-                        stats.realizations, cpu_ref, ref_stats.steps, columnDeviation(tm, base, 1), columnDeviation(tm, base, 4));
+                        stats.realizations, cpu_ref, ref_stats.steps, tmColumnDeviation(tm, base, 1), tmColumnDeviation(tm, base, 4));
             if (st.step == sim::StepPolicy::Free && st.accuracy == 1e-4) {  // the steady loads for the reference run
                 identify::IdentifySettings nr = is;
                 nr.reference_run = false;
@@ -74,8 +62,8 @@ int main(int argc, char** argv) {
                 const identify::PointTM t2 = identify::identifyPoint(p, nr, V, pitch);
                 std::printf("modes %d, free, accuracy 1e-4, steady loads instead of the reference run: TM vs capped 1e-6: y %.2e, "
                             "theta %.2e; vs with the reference run: y %.2e, theta %.2e (%.2f s CPU)\n",
-                            n, columnDeviation(t2, base, 1), columnDeviation(t2, base, 4), columnDeviation(t2, tm, 1),
-                            columnDeviation(t2, tm, 4), double(std::clock() - c2) / CLOCKS_PER_SEC);
+                            n, tmColumnDeviation(t2, base, 1), tmColumnDeviation(t2, base, 4), tmColumnDeviation(t2, tm, 1),
+                            tmColumnDeviation(t2, tm, 4), double(std::clock() - c2) / CLOCKS_PER_SEC);
             }
             std::fflush(stdout);
         }

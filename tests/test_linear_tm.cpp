@@ -24,15 +24,6 @@ namespace {
 const sim::PropellerDefinition& reference() { return whirl::test::referencePropeller(); }
 
 // largest |a - b| over 0..30 Hz and the six rows of column j, relative to the largest |b| of the column
-double columnDeviation(const PointTM& a, const PointTM& b, int j) {
-    double num = 0, den = 0;
-    for (std::size_t k = 0; k < b.freq.size() && b.freq[k] <= 30.0 + 1e-9; ++k)
-        for (int i = 0; i < 6; ++i) {
-            num = std::max(num, std::abs(a.at(k, i, j) - b.at(k, i, j)));
-            den = std::max(den, std::abs(b.at(k, i, j)));
-        }
-    return num / den;
-}
 
 sim::PeriodicLinearization emptyLinearization(int nx, double omega) {
     constexpr int nh = 2 * sim::PeriodicLinearization::kMaxHarmonic + 1;
@@ -183,7 +174,7 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
     fine.sim.accuracy = 1e-8;
     const PointTM P1 = identifyPoint(reference(), fine, V, pitch);
     for (int j : {1, 4}) {
-        const double d0 = columnDeviation(P0, L, j), d1 = columnDeviation(P1, L, j);
+        const double d0 = tmColumnDeviation(P0, L, j), d1 = tmColumnDeviation(P1, L, j);
         std::printf("column %s: default pulse %.2e, refined pulse %.2e from the linear TM\n", kDofNames[j], d0, d1);
         EXPECT_LT(d0, 3e-4) << kDofNames[j];
         EXPECT_LT(d1, 1e-4) << kDofNames[j];
@@ -191,7 +182,7 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
     }
     // the cross-check reports the largest of these deviations over the identified columns (y, theta, mirrored z, psi)
     double dmax = 0;
-    for (int j : {1, 2, 4, 5}) dmax = std::max(dmax, columnDeviation(P0, L, j));
+    for (int j : {1, 2, 4, 5}) dmax = std::max(dmax, tmColumnDeviation(P0, L, j));
     EXPECT_NEAR(P0.linear_deviation, dmax, 1e-12 * dmax);
     EXPECT_EQ(P1.linear_deviation, -1.0) << "not asked for";
     EXPECT_EQ(L.linear_states, 2 * 3 * reference().n_blades);
@@ -215,7 +206,7 @@ TEST(LinearTm, PlusXRotorWithLagStatesAgreesWithThePulseTm) {
     const PointTM L = identifyPoint(p, set, 142.0, 41 * kDegToRad);
     EXPECT_EQ(L.linear_states, (2 * 3 + 2 * p.aero.n_strips) * p.n_blades);
     for (int j : {1, 4}) {
-        const double d = columnDeviation(P, L, j);
+        const double d = tmColumnDeviation(P, L, j);
         std::printf("plus_x, unsteady lift, column %s: pulse vs linear %.2e\n", kDofNames[j], d);
         EXPECT_LT(d, 1e-3) << kDofNames[j];
     }

@@ -126,6 +126,7 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
                            "not a response it can show"
                          : "the pulse response grows and this point's TM is not a transfer function of a stable system");
     std::vector<std::vector<std::complex<double>>> col(6);  // [dof][nf*6]
+    std::vector<std::complex<double>> cross;                // the cross-check's linear TM, [nf][6][6]
     std::size_t nf = 0;
     double peak = 0, tail = 0;
     const auto Q = quarterTurnX();
@@ -263,23 +264,8 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
             reduce(res.back(), 0.5 * ps.amplitude, half);
             out.linearity = relDiff(half, col[4]);
         }
-        if (set.cross_check) {
-            // the linear method on the same model and frequencies: per identified column the largest |H_pulse - H_linear|
-            // relative to the column's largest |H_linear| (before the polar-inertia compensation, which both would get)
-            const LinearTm lt = evaluateLinearTm(sim.linearize(set.linear_azimuths), out.freq);
-            out.linear_deviation = 0;
-            for (int j = 0; j < 6; ++j) {
-                if (!out.identified[j]) continue;
-                double num = 0, den = 0;
-                for (std::size_t k = 0; k < nf; ++k)
-                    for (int i = 0; i < 6; ++i) {
-                        const std::complex<double> hl = lt.H[(k * 6 + i) * 6 + j];
-                        num = std::max(num, std::abs(col[j][k * 6 + i] - hl));
-                        den = std::max(den, std::abs(hl));
-                    }
-                if (den > 0) out.linear_deviation = std::max(out.linear_deviation, num / den);
-            }
-        }
+        if (set.cross_check)  // the linear method on the same model and frequencies (compared below)
+            cross = evaluateLinearTm(sim.linearize(set.linear_azimuths), out.freq).H;
     }
     // thesis §3.1.2, keep_polar_inertia: with m_scale the rotor keeps its nominal polar inertia. The Simbody
     // model carries the scaled blades; the difference dIp (either sign, so not a body) is added here as the
@@ -287,9 +273,12 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
     // (dIp from the simulated blades themselves: their inertia scales exactly with m_scale)
     if (prop.keep_polar_inertia && prop.blade.m_scale != 1.0)
         out.polar_compensation = (1.0 / prop.blade.m_scale - 1.0) * sim.bladesPolarInertia();
+    auto gyroscopic = [&](std::size_t k) {  // the compensation's Mz/theta term at bin k (My/psi: its negative)
+        return std::complex<double>(0.0, 2 * M_PI * out.freq[k] * rotationSign(prop.rotation) * prop.omega * out.polar_compensation);
+    };
     if (out.polar_compensation != 0.0)
         for (std::size_t k = 0; k < nf; ++k) {
-            const std::complex<double> g(0.0, 2 * M_PI * out.freq[k] * rotationSign(prop.rotation) * prop.omega * out.polar_compensation);
+            const std::complex<double> g = gyroscopic(k);
             if (!col[4].empty()) col[4][k * 6 + 5] += g;
             if (!col[5].empty()) col[5][k * 6 + 4] -= g;
         }
@@ -313,6 +302,15 @@ PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettin
         if (!col[j].empty())
             for (std::size_t k = 0; k < nf; ++k)
                 for (int i = 0; i < 6; ++i) out.H[(k * 6 + i) * 6 + j] = col[j][k * 6 + i];
+    if (!cross.empty()) {  // per identified column, the linear TM with the same polar-inertia compensation as the reference
+        for (std::size_t k = 0; k < nf && out.polar_compensation != 0.0; ++k) {
+            cross[(k * 6 + 5) * 6 + 4] += gyroscopic(k);
+            cross[(k * 6 + 4) * 6 + 5] -= gyroscopic(k);
+        }
+        out.linear_deviation = 0;
+        for (int j = 0; j < 6; ++j)
+            if (out.identified[j]) out.linear_deviation = std::max(out.linear_deviation, tmColumnDeviation(out.H, cross, out.freq, j));
+    }
     if (out.end_residual > 0.02)
         spdlog::warn("identify V = {:.2f} m/s: {:.1f} % of the peak response is left at the end of the record ({})", v,
                      100 * out.end_residual,

@@ -20,6 +20,23 @@ TmMethod parseTmMethod(const std::string& s) {
     throw InputError("command line", 0, "--method", "must be one of pulse|linear", s);
 }
 
+double tmColumnDeviation(const std::vector<std::complex<double>>& H, const std::vector<std::complex<double>>& Href,
+                         const std::vector<double>& freq, int j, double f_max) {
+    if (H.size() != Href.size() || Href.size() != freq.size() * 36 || j < 0 || j > 5)
+        throw Error("tmColumnDeviation: the TMs differ in size or the column is not 0..5");
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < freq.size() && freq[k] <= f_max + 1e-9; ++k)
+        for (int i = 0; i < 6; ++i) {
+            num = std::max(num, std::abs(H[(k * 6 + i) * 6 + j] - Href[(k * 6 + i) * 6 + j]));
+            den = std::max(den, std::abs(Href[(k * 6 + i) * 6 + j]));
+        }
+    return den > 0 ? num / den : 0.0;
+}
+
+double tmColumnDeviation(const PointTM& a, const PointTM& b, int j, double f_max) {
+    return tmColumnDeviation(a.H, b.H, b.freq, j, f_max);
+}
+
 std::vector<double> tmFrequencies(const PulseSettings& ps) {
     const std::size_t n = static_cast<std::size_t>(ps.samples() - 1);  // the pulse method's midpoint samples
     const double df = 1.0 / (ps.dt() * n);

@@ -224,6 +224,16 @@ std::string twinPylons() {
            "flutter: {rho: 1.255, v_min: 28.4, v_max: 198.8, n_speeds: 121, method: g}\n";
 }
 // `whirl run --quick --json --no-plots` of a study text written into dir, output folder out
+// The default 2-DOF study file's settings (everything before its cases) followed by `tail` (other cases and
+// sections), with its propeller file and the 2-DOF pylon as absolute paths.
+std::string twoDofStudy(const std::string& tail) {
+    std::string study = readFile(kSource + "/models/study-2dof.yaml");
+    study = study.substr(0, study.find("cases:")) + tail;
+    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
+    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+    return study;
+}
+
 Result runQuickStudy(const fs::path& dir, const std::string& study, const fs::path& out) {
     writeFile(dir / "study.yaml", study);
     return runWhirl({"run", (dir / "study.yaml").string(), "--quick", "--out", out.string(), "--json", "--no-plots"}, dir);
@@ -467,14 +477,11 @@ TEST(Run, SharedTmSetMasksAndPerModeTable) {
 // nearer it (log distance); the lag raises the rigid-blade flutter speed (README "The multibody propeller").
 TEST(Run, LiftLagPairsStandBesideTheThesis) {
     TempDir tmp;
-    std::string study = readFile(kSource + "/models/study-2dof.yaml");
-    study = study.substr(0, study.find("cases:")) +
+    std::string study = twoDofStudy(
             "cases:\n  - {name: tm_rigid, label: \"TM rigid\", blades: rigid, thesis: 146.79, quick: true}\n"
             "  - {name: tm_rigid_wagner, label: \"TM rigid, Wagner\", blades: rigid, unsteady_lift: true, thesis: 146.79, quick: true}\n"
             "flutter: {method: g, hr: false, v_min: 28.4, v_max: 198.8, n_speeds: 121}\n"
-            "quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61}\n";
-    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
-    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+            "quick: {speeds: [0.2, 0.6, 1.0, 1.4], record_widths: 20, samples_per_width: 40, n_speeds: 61}\n");
     const fs::path out = tmp.path() / "run";
     const Result r = runQuickStudy(tmp.path(), study, out);
     ASSERT_EQ(r.code, 0) << r;
@@ -522,16 +529,13 @@ TEST(Run, LiftLagPairsStandBesideTheThesis) {
 // method recorded in the TM file, summary.json and the report; a bad method names its key.
 TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
     TempDir tmp;
-    std::string study = readFile(kSource + "/models/study-2dof.yaml");
-    study = study.substr(0, study.find("cases:")) +
+    std::string study = twoDofStudy(
             "cases:\n  - {name: tm_rigid, blades: rigid, quick: true}\n"
             "  - {name: tm_rigid_linear, blades: rigid, tm_method: linear, quick: true}\n"
             "  - {name: tm_k10, blades: modal, k_scale: 10, quick: true}\n"
             "  - {name: tm_k10_linear, blades: modal, k_scale: 10, tm_method: linear, quick: true}\n"
             "flutter: {method: g, hr: false, v_min: 85.2, v_max: 170.4, n_speeds: 121}\n"
-            "quick: {speeds: [0.6, 0.8, 1.0, 1.2], record_widths: 50, samples_per_width: 50, n_speeds: 61}\n";
-    study.replace(study.find("propeller_file: propeller.yaml"), 30, "propeller_file: " + kSource + "/models/propeller.yaml");
-    study.replace(study.find("structure_file: 2dof.yaml"), 25, "structure_file: " + kSource + "/models/2dof.yaml");
+            "quick: {speeds: [0.6, 0.8, 1.0, 1.2], record_widths: 50, samples_per_width: 50, n_speeds: 61}\n");
     ASSERT_NE(study.find("linearity: one}"), std::string::npos);
     study.replace(study.find("linearity: one}"), 15, "linearity: one, cross_check: true}");  // the pulse cases checked
     const fs::path out = tmp.path() / "run";

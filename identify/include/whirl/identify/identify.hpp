@@ -119,6 +119,15 @@ struct PointTM {
     const std::complex<double>& at(std::size_t f, int i, int j) const { return H[(f * 6 + i) * 6 + j]; }
 };
 
+// tmColumnDeviation of two points' TMs (b the reference, on b's frequencies)
+double tmColumnDeviation(const PointTM& a, const PointTM& b, int j, double f_max = INFINITY);
+
+// Largest |H(f)_ij - Href(f)_ij| over the bins f <= f_max and the six rows i of column j, relative to the largest
+// |Href(f)_ij| of that column (H, Href: [nf][6][6] on the frequencies freq): Whirl's measure of the distance between
+// two TMs (the regression tests, the linear cross-check, the explorations); 0 where the column of Href is zero.
+double tmColumnDeviation(const std::vector<std::complex<double>>& H, const std::vector<std::complex<double>>& Href,
+                         const std::vector<double>& freq, int j, double f_max = INFINITY);
+
 // Identify at speed v and blade pitch pitch_075 (rad; the caller trims first when a trim law is used).
 PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075);
 
