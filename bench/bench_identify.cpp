@@ -20,20 +20,15 @@
 #include <map>
 #include <string>
 
+#include "bench_common.hpp"
 #include "whirl/identify/sweep.hpp"
 #include "whirl/sim/trim.hpp"
 
 using namespace whirl;
 
 namespace {
-const sim::PropellerDefinition& reference() {
-    static const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
-    return p;
-}
-std::map<std::string, double>& wall() {
-    static std::map<std::string, double> m;
-    return m;
-}
+using whirl::bench::reference;
+std::map<std::string, double>& wall() { return whirl::bench::results(); }
 
 // variant: 0 the identification's settings (free RK-Merson steps), 1 the settings before free stepping, 2 BDF steps
 identify::ConfigSpec modalSet(int variant = 0, int n_modes = 3) {
@@ -58,6 +53,22 @@ identify::ConfigSpec modalSet(int variant = 0, int n_modes = 3) {
 
 std::string policy(int variant) { return variant == 1 ? "old" : variant == 2 ? "bdf" : "new"; }
 
+// CPU seconds of one theta pulse run of the default shape (the benchmark's iterations averaged), the integrator's work
+// of the last in stats
+double timeThetaPulses(benchmark::State& st, const sim::PropellerSimulation& sim, const identify::PulseSettings& ps,
+                       sim::SimulationStats& stats) {
+    double cpu = 0;
+    int n = 0;
+    for (auto _ : st) {
+        const std::clock_t c0 = std::clock();
+        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
+        benchmark::DoNotOptimize(r.data());
+        cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
+        ++n;
+    }
+    return cpu / n;
+}
+
 // args: n_modes, variant (0: free steps, 1: capped steps at accuracy 1e-6, 2: BDF)
 void BM_ModalPulseRun(benchmark::State& st) {
     const int n_modes = static_cast<int>(st.range(0));
@@ -70,21 +81,13 @@ void BM_ModalPulseRun(benchmark::State& st) {
     sim::PropellerSimulation sim(c.prop, s);
     sim.solveSteady();
     const identify::PulseSettings& ps = c.set.pulse;
-    double cpu = 0;
-    int n = 0;
     sim::SimulationStats stats;
-    for (auto _ : st) {
-        const std::clock_t c0 = std::clock();
-        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
-        benchmark::DoNotOptimize(r.data());
-        cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
-        ++n;
-    }
+    const double cpu_run = timeThetaPulses(st, sim, ps, stats);
     st.counters["simulated_s"] = ps.record();
-    st.counters["x_real_time"] = ps.record() / (cpu / n);
+    st.counters["x_real_time"] = ps.record() / (cpu_run);
     st.counters["steps"] = static_cast<double>(stats.steps);
     st.counters["realizations"] = static_cast<double>(stats.realizations);
-    wall()["pulse" + std::to_string(n_modes) + policy(old)] = cpu / n;
+    wall()["pulse" + std::to_string(n_modes) + policy(old)] = cpu_run;
 }
 
 // One chain-blade pulse run (12 segments, theta pulse of the default shape, 12 widths = 0.4 s simulated, the
@@ -106,22 +109,14 @@ void BM_ChainPulseRun(benchmark::State& st) {
     sim.solveSteady();
     identify::PulseSettings ps;
     ps.record_widths = 12;
-    double cpu = 0;
-    int n = 0;
     sim::SimulationStats stats;
-    for (auto _ : st) {
-        const std::clock_t c0 = std::clock();
-        auto r = sim.simulate(identify::pulseMotion(ps, 4, ps.amplitude), ps.record(), ps.dt(), 0.5 * ps.dt(), &stats);
-        benchmark::DoNotOptimize(r.data());
-        cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
-        ++n;
-    }
+    const double cpu_run = timeThetaPulses(st, sim, ps, stats);
     st.counters["simulated_s"] = ps.record();
-    st.counters["cpu_per_sim_s"] = cpu / n / ps.record();
+    st.counters["cpu_per_sim_s"] = cpu_run / ps.record();
     st.counters["steps"] = static_cast<double>(stats.steps);
     st.counters["attempts"] = static_cast<double>(stats.attempts);
     st.counters["realizations"] = static_cast<double>(stats.realizations);
-    wall()["chain" + policy(variant)] = cpu / n / ps.record();
+    wall()["chain" + policy(variant)] = cpu_run / ps.record();
     wall()["chainsteps" + policy(variant)] = static_cast<double>(stats.steps);
     wall()["chainrhs" + policy(variant)] = static_cast<double>(stats.realizations);
 }

@@ -13,19 +13,14 @@
 #include <map>
 #include <string>
 
+#include "bench_common.hpp"
 #include "whirl/identify/sweep.hpp"
 
 using namespace whirl;
 
 namespace {
-const sim::PropellerDefinition& reference() {
-    static const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
-    return p;
-}
-std::map<std::string, double>& seconds() {
-    static std::map<std::string, double> m;
-    return m;
-}
+using whirl::bench::reference;
+std::map<std::string, double>& seconds() { return whirl::bench::results(); }
 const char* kModel[3] = {"modal3", "modal6", "chain12"};
 
 identify::IdentifySettings settings(int model, bool linear) {
