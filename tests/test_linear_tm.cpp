@@ -77,7 +77,9 @@ TEST(LinearTm, HarmonicTransferFunctionOfAKnownSystem) {
         EXPECT_LT(std::abs(t.H[(k * 6 + 2) * 6 + 4] - h24), 1e-12 * (1 + std::abs(h24))) << f[k];
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j)
-                if (!((i == 1 && j == 1) || (i == 2 && j == 4))) EXPECT_EQ(t.H[(k * 6 + i) * 6 + j], cd(0)) << i << j;
+                if (!((i == 1 && j == 1) || (i == 2 && j == 4))) {
+                    EXPECT_EQ(t.H[(k * 6 + i) * 6 + j], cd(0)) << i << j;
+                }
         hmax = std::max(hmax, std::abs(h24));  // the remainder's column (theta): relative to that column's largest entry
         rmax = std::max(rmax, std::abs(c2 * b / (cd(0, w + Om) - a)));
     }
@@ -232,7 +234,10 @@ TEST(LinearTm, TwoBladedRotorIsPeriodicThreeBladedIsNot) {
         EXPECT_LT(L.a_variation, 1e-9) << "each blade's states live in its own rotating frame: A is constant";
         IdentifySettings set;
         const LinearTm t = evaluateLinearTm(L, tmFrequencies(set.pulse));
-        if (n == 2) EXPECT_GT(t.periodic_remainder, 0.05) << "2 blades: the hub loads are periodic";
-        else EXPECT_LT(t.periodic_remainder, 1e-5) << "3 blades: time-invariant";
+        if (n == 2) {
+            EXPECT_GT(t.periodic_remainder, 0.05) << "2 blades: the hub loads are periodic";
+        } else {
+            EXPECT_LT(t.periodic_remainder, 1e-5) << "3 blades: time-invariant";
+        }
     }
 }

@@ -555,7 +555,9 @@ TEST(Run, LinearTmCasesFlutterAtThePulseCasesSpeeds) {
         EXPECT_EQ(q["end_residual_max"].is_null(), linear) << "no record in the linear method: " << q;
         // the pulse cases' cross-check: within 1e-3 of the linear TM (the linear cases have nothing to check)
         EXPECT_EQ(q["linear_deviation_max"].is_null(), linear) << q;
-        if (!linear) EXPECT_LT(q["linear_deviation_max"].get<double>(), 1e-3) << q;
+        if (!linear) {
+            EXPECT_LT(q["linear_deviation_max"].get<double>(), 1e-3) << q;
+        }
     }
     const json info = tmInfo(out / "tm/tm_k10_linear.h5", tmp.path()), pinfo = tmInfo(out / "tm/tm_k10.h5", tmp.path());
     EXPECT_NE(info.dump().find("method linear"), std::string::npos) << info.dump().substr(0, 3000);
