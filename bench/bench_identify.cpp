@@ -33,22 +33,16 @@ std::map<std::string, double>& wall() { return whirl::bench::results(); }
 // variant: 0 the identification's settings (free RK-Merson steps), 1 the settings before free stepping, 2 BDF steps
 identify::ConfigSpec modalSet(int variant = 0, int n_modes = 3) {
     const bool old = variant == 1;
-    identify::ConfigSpec c;
-    c.name = "bench_modal";
-    c.prop = reference();
-    c.set.sim.blades = sim::BladeModel::Modal;
-    c.set.sim.n_modes = n_modes;
-    c.set.sim.rho = c.prop.operating.rho;
+    identify::IdentifySettings set;
+    set.sim.blades = sim::BladeModel::Modal;
+    set.sim.n_modes = n_modes;
     if (old) {
-        c.set.reference_run = true;
-        c.set.sim.step = sim::StepPolicy::Capped;
-        c.set.sim.accuracy = 1e-6;
+        set.reference_run = true;
+        set.sim.step = sim::StepPolicy::Capped;
+        set.sim.accuracy = 1e-6;
     }
-    if (variant == 2) c.set.sim.step = sim::StepPolicy::Bdf;
-    c.trim = "windmill";
-    c.linearity = identify::LinearityCheck::None;
-    for (int i = 0; i <= 24; ++i) c.v.push_back((0.2 + 0.05 * i) * c.prop.operating.v_dive);
-    return c;
+    if (variant == 2) set.sim.step = sim::StepPolicy::Bdf;
+    return whirl::bench::windmillTmSet("bench_modal", set);
 }
 
 std::string policy(int variant) { return variant == 1 ? "old" : variant == 2 ? "bdf" : "new"; }
@@ -125,23 +119,8 @@ void BM_ChainPulseRun(benchmark::State& st) {
 void BM_FullModalTmSet(benchmark::State& st) {
     const int jobs = static_cast<int>(st.range(0));
     const int old = static_cast<int>(st.range(1));
-    const std::string dir =
-        (std::filesystem::temp_directory_path() / ("whirl-bench-identify-" + std::to_string(jobs) + policy(old))).string();
-    double w = 0;
-    int n = 0;
-    for (auto _ : st) {
-        std::filesystem::remove_all(dir);
-        identify::SweepOptions o;
-        o.out_dir = dir;
-        o.jobs = jobs;
-        const auto t0 = std::chrono::steady_clock::now();
-        auto r = identify::runSweep({modalSet(old)}, o);
-        benchmark::DoNotOptimize(r.data());
-        w += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        ++n;
-    }
-    std::filesystem::remove_all(dir);
-    wall()["jobs" + std::to_string(jobs) + policy(old)] = w / n;
+    wall()["jobs" + std::to_string(jobs) + policy(old)] =
+        whirl::bench::timeSweep(st, modalSet(old), jobs, "whirl-bench-identify-" + std::to_string(jobs) + policy(old));
 }
 }  // namespace
 

@@ -59,30 +59,8 @@ void BM_Point(benchmark::State& st) {
 // args: method (0 pulse, 1 linear)
 void BM_FullModalTmSet(benchmark::State& st) {
     const bool linear = st.range(0) != 0;
-    identify::ConfigSpec c;
-    c.name = "bench_linear";
-    c.prop = reference();
-    c.set = settings(0, linear);
-    c.set.sim.rho = c.prop.operating.rho;
-    c.trim = "windmill";
-    c.linearity = identify::LinearityCheck::None;
-    for (int i = 0; i <= 24; ++i) c.v.push_back((0.2 + 0.05 * i) * c.prop.operating.v_dive);
-    const std::string dir = (std::filesystem::temp_directory_path() / (std::string("whirl-bench-linear-") + (linear ? "l" : "p"))).string();
-    double w = 0;
-    int n = 0;
-    for (auto _ : st) {
-        std::filesystem::remove_all(dir);
-        identify::SweepOptions o;
-        o.out_dir = dir;
-        o.jobs = 2;
-        const auto t0 = std::chrono::steady_clock::now();
-        auto r = identify::runSweep({c}, o);
-        benchmark::DoNotOptimize(r.data());
-        w += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        ++n;
-    }
-    std::filesystem::remove_all(dir);
-    seconds()[linear ? "setlinear" : "setpulse"] = w / n;
+    const identify::ConfigSpec c = whirl::bench::windmillTmSet("bench_linear", settings(0, linear));
+    seconds()[linear ? "setlinear" : "setpulse"] = whirl::bench::timeSweep(st, c, 2, std::string("whirl-bench-linear-") + (linear ? "l" : "p"));
 }
 }  // namespace
 

@@ -49,12 +49,12 @@ namespace {
 using cd = std::complex<double>;
 using MatC = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic>;
 
-// Solve (s I - Hm) X = R in place of R for an upper Hessenberg Hm: Gaussian elimination with partial pivoting
-// between the two rows that hold column k (the only ones below the diagonal), then back substitution. O(n^2) per
-// right-hand side. W: work matrix (n x n).
-void solveShiftedHessenberg(const Eigen::MatrixXd& Hm, cd s, MatC& W, MatC& R) {
-    const Eigen::Index n = Hm.rows();
-    W = -Hm.cast<cd>();
+// Solve (s I + mHm) X = R in place of R, mHm = -Hm for an upper Hessenberg Hm: Gaussian elimination with partial
+// pivoting between the two rows that hold column k (the only ones below the diagonal), then back substitution. O(n^2)
+// per right-hand side. W: work matrix (n x n).
+void solveShiftedHessenberg(const MatC& mHm, cd s, MatC& W, MatC& R) {
+    const Eigen::Index n = mHm.rows();
+    W = mHm;
     W.diagonal().array() += s;
     for (Eigen::Index k = 0; k + 1 < n; ++k) {
         if (std::abs(W(k + 1, k)) > std::abs(W(k, k))) {
@@ -95,10 +95,11 @@ LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector
     Eigen::MatrixXd A(nx, nx);
     for (int i = 0; i < nx; ++i)
         for (int j = 0; j < nx; ++j) A(i, j) = L.A[static_cast<std::size_t>(i) * nx + j];
-    Eigen::MatrixXd Hm, Q;
+    Eigen::MatrixXd Q;
+    MatC mHm;  // -Hm, complex: the shifted matrix of every solve starts from it
     if (nx > 0) {
         Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(A);
-        Hm = hd.matrixH();
+        mHm = -Eigen::MatrixXd(hd.matrixH()).cast<cd>();
         Q = hd.matrixQ();
     }
     std::vector<MatC> QtB[3], D[3], CQ(nh);
@@ -132,7 +133,7 @@ LinearTm evaluateLinearTm(const sim::PeriodicLinearization& L, const std::vector
         const double w = 2 * M_PI * freq[f];
         for (int m = 0; m < nh; ++m) {  // X_m = (i (w + m Omega) I - A)^-1 B_m(w), in the basis Q
             X[m] = QtB[0][m] + (I * w) * QtB[1][m] - (w * w) * QtB[2][m];
-            if (nx > 0) solveShiftedHessenberg(Hm, I * (w + (m - Hh) * L.omega), W, X[m]);
+            if (nx > 0) solveShiftedHessenberg(mHm, I * (w + (m - Hh) * L.omega), W, X[m]);
         }
         // the response at w + k Omega: sum over m of C_{k-m} X_m + D_k(w)
         for (int k = -2 * Hh; k <= 2 * Hh; ++k) {
