@@ -103,6 +103,7 @@ AirframeAero tabulatedAero(std::vector<double> k, std::vector<MatXc> Q, double r
     AirframeAero a;
     a.ref_length = ref_length;
     a.rho = rho;
+    a.k_min = t->k.front();
     a.Q = [t](double x) -> MatXc {
         const std::size_t j = t->interval(x);
         x = std::clamp(x, t->k.front(), t->k.back());

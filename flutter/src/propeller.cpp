@@ -18,6 +18,21 @@ Mat6c PropellerModel::dHdomega(double V, double omega) const {
     return (H(V, omega + h) - H(V, omega)) / h;
 }
 
+bool PropellerModel::split(double V, Mat6c& H0, Mat6c& H1) const {
+    if (affine(V, H0, H1)) return false;
+    H0.setZero();
+    H1.setZero();
+    return true;
+}
+Mat6c PropellerModel::generalH(double V, double omega) const {
+    Mat6c a0, a1;
+    return affine(V, a0, a1) ? Mat6c(Mat6c::Zero()) : H(V, omega);
+}
+Mat6c PropellerModel::generalDHdomega(double V, double omega) const {
+    Mat6c a0, a1;
+    return affine(V, a0, a1) ? Mat6c(Mat6c::Zero()) : dHdomega(V, omega);
+}
+
 // ---- transforms (thesis Eq. 4.12-4.15) ----
 Mat4d transformOmega() {
     Mat4d T;
@@ -205,6 +220,11 @@ Mat6c TabulatedPropeller::H(double V, double omega) const {
     return neg ? Mat6c(out.conjugate()) : out;
 }
 
+bool TabulatedPropeller::extrapolated(double V, double omega) const {
+    const double f = std::abs(omega) / (2.0 * kPi), tol = 1e-9 * std::max(1.0, f_.back());
+    return V > V_.back() * (1.0 + 1e-12) || f < f_.front() - tol || f > f_.back() + tol;
+}
+
 std::string TabulatedPropeller::describe() const {
     return fmt::format("{}: {} speeds [{:.6g}, {:.6g}] m/s x {} frequencies [{:.6g}, {:.6g}] Hz, cubic spline in f, "
                        "linear in V",
@@ -273,6 +293,7 @@ bool SteadyLoadPropeller::affine(double V, Mat6c& H0, Mat6c& H1) const {
     H1.setZero();
     return true;
 }
+bool SteadyLoadPropeller::extrapolated(double V, double) const { return V > V_.back() * (1.0 + 1e-12); }
 std::string SteadyLoadPropeller::describe() const {
     return fmt::format("steady-load term of the hub-fixed TM ({}; steady torque reaction M0_x {:.6g} .. {:.6g} N m over {:.6g} .. "
                        "{:.6g} m/s)",
@@ -306,6 +327,38 @@ bool SumPropeller::affine(double V, Mat6c& H0, Mat6c& H1) const {
     H0 = a0;
     H1 = a1;
     return true;
+}
+bool SumPropeller::split(double V, Mat6c& H0, Mat6c& H1) const {
+    Mat6c a0 = Mat6c::Zero(), a1 = Mat6c::Zero(), p0, p1;
+    bool general = false;
+    for (const auto& p : parts_) {
+        general = p->split(V, p0, p1) || general;
+        a0 += p0;
+        a1 += p1;
+    }
+    H0 = a0;
+    H1 = a1;
+    return general;
+}
+Mat6c SumPropeller::generalH(double V, double omega) const {
+    Mat6c out = Mat6c::Zero();
+    for (const auto& p : parts_) out += p->generalH(V, omega);
+    return out;
+}
+Mat6c SumPropeller::generalDHdomega(double V, double omega) const {
+    Mat6c out = Mat6c::Zero();
+    for (const auto& p : parts_) out += p->generalDHdomega(V, omega);
+    return out;
+}
+bool SumPropeller::extrapolated(double V, double omega) const {
+    for (const auto& p : parts_)
+        if (p->extrapolated(V, omega)) return true;
+    return false;
+}
+double SumPropeller::lowestOmega() const {
+    double w = 0.0;
+    for (const auto& p : parts_) w = std::max(w, p->lowestOmega());
+    return w;
 }
 std::string SumPropeller::describe() const {
     std::string s = "sum of: ";

@@ -56,10 +56,12 @@ public:
         Mat6c H0, H1;
         for (std::size_t p = 0; p < m.propellers.size(); ++p) {
             const MatXd phi = m.propellers[p].phi, phiT = phi.transpose();
-            if (m.propellers[p].model->affine(V, H0, H1)) {
-                addProjection(phiT, phi, H0, 1.0, A0_);
-                addProjection(phiT, phi, H1, 1.0, A1_);
-            } else {
+            // each propeller term split into its exactly affine part (gyroscopic, steady-load, quasi-steady
+            // Houbolt-Reed terms) and its general rest (an identified TM): a sum of both keeps the affine terms exact
+            const bool general = m.propellers[p].model->split(V, H0, H1);
+            addProjection(phiT, phi, H0, 1.0, A0_);
+            addProjection(phiT, phi, H1, 1.0, A1_);
+            if (general) {
                 general_.push_back(p);
                 phi_.push_back(phi);
                 phiT_.push_back(phiT);
@@ -76,7 +78,7 @@ public:
     MatXc Ageneral(double omega) const {
         MatXc out = MatXc::Zero(n_, n_);
         for (std::size_t i = 0; i < general_.size(); ++i)
-            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->H(V_, omega), 1.0, out);
+            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->generalH(V_, omega), 1.0, out);
         if (m_.aero && qinf_ > 0.0) out += qinf_ * m_.aero->Q(omega * m_.aero->ref_length / V_);
         if (omega > 0.0)
             for (int j = 0; j < n_; ++j) out(j, j) -= cdouble(0.0, hyst_(j));
@@ -92,7 +94,7 @@ public:
     MatXc dAgeneral(double omega) const {
         MatXc out = MatXc::Zero(n_, n_);
         for (std::size_t i = 0; i < general_.size(); ++i)
-            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->dHdomega(V_, omega), 1.0, out);
+            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->generalDHdomega(V_, omega), 1.0, out);
         if (m_.aero && qinf_ > 0.0) {
             const double b = m_.aero->ref_length, k = omega * b / V_;
             MatXc dQ;
@@ -144,6 +146,33 @@ public:
         if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed at V = {} m/s", V_));
         s = es.eigenvalues();
         q = es.eigenvectors().topRows(n_);
+    }
+    // Whether a propeller term is evaluated outside its data at omega (an allowed extrapolation of a TM beyond
+    // its speed or frequency table).
+    bool extrapolated(double omega) const {
+        for (const auto& p : m_.propellers)
+            if (p.model->extrapolated(V_, omega)) return true;
+        return false;
+    }
+    // Real part of the static (s = 0) matrix of the flutter equation, T(0) = K - A(V, 0), the same for both
+    // methods (at s = 0 the g-method's expansion and p-k's freezing coincide; the hysteretic term is 0 at
+    // omega = 0). A general term whose data start above omega = 0 (a TM or Q(k) table without its 0 entry) is
+    // taken at its lowest tabulated frequency, and `held` is set.
+    MatXd staticStiffness(bool& held) const {
+        MatXd out = m_.K - A0_.real();
+        for (std::size_t i = 0; i < general_.size(); ++i) {
+            const PropellerModel& pm = *m_.propellers[general_[i]].model;
+            const double w = pm.lowestOmega();
+            held = held || w > 0.0 || pm.extrapolated(V_, w);
+            MatXc g = MatXc::Zero(n_, n_);
+            addProjection(phiT_[i], phi_[i], pm.generalH(V_, w), 1.0, g);
+            out -= g.real();
+        }
+        if (m_.aero && qinf_ > 0.0) {
+            held = held || m_.aero->k_min > 0.0;
+            out -= qinf_ * m_.aero->Q(m_.aero->k_min).real();
+        }
+        return out;
     }
     double reducedFrequency(double omega) const {
         return (m_.aero && V_ > 0.0) ? omega * m_.aero->ref_length / V_ : kNaN;
@@ -318,6 +347,7 @@ RootPoint toPoint(const SpeedSystem& sys, const Root& r, double osc_tol) {
     p.k = sys.reducedFrequency(std::max(p.omega, 0.0));
     p.shape = r.q;
     p.converged = r.converged;
+    p.extrapolated = sys.extrapolated(std::max(r.s.imag(), 0.0));
     p.iterations = r.iterations;
     return p;
 }
@@ -574,6 +604,147 @@ std::vector<FlutterPoint> findFlutterPoints(const FlutterResult& r, const Solver
     return pts;
 }
 
+namespace {
+// The real eigenvalues of M^-1 T(0) at one speed (via the Cholesky factor of M, L^-1 T(0) L^-T): the sign of
+// det T(0) as the product of the signs of those outside the zero band (complex pairs have a positive product),
+// the number of negative ones, the smallest |lambda| of all real ones and its modal vector.
+struct StaticInertia {
+    int sign = 1;
+    int n_neg = 0;
+    double min_abs = std::numeric_limits<double>::infinity();
+    VecXc null;
+    bool held = false;
+};
+
+class StaticStiffness {
+public:
+    explicit StaticStiffness(const ModalModel& m) : m_(m) {
+        const int n = m.size();
+        const Eigen::LLT<MatXd> llt(m.M);  // M is positive definite (ModalModel::validate)
+        Linv_ = llt.matrixL().solve(MatXd::Identity(n, n));
+        const MatXd Ks = Linv_ * (0.5 * (m.K + m.K.transpose())) * Linv_.transpose();
+        const Eigen::SelfAdjointEigenSolver<MatXd> es(Ks, Eigen::EigenvaluesOnly);
+        band_ = 1e-9 * (es.eigenvalues().size() ? es.eigenvalues().cwiseAbs().maxCoeff() : 0.0);
+    }
+    StaticInertia at(double V) const {
+        StaticInertia r;
+        const SpeedSystem sys(m_, V, Method::GMethod);
+        const MatXd S = Linv_ * sys.staticStiffness(r.held) * Linv_.transpose();
+        if (!S.allFinite()) throw Error(fmt::format("flutter: the static stiffness at V = {:.6g} m/s is not finite", V));
+        const Eigen::EigenSolver<MatXd> es(S, true);
+        if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed on the static stiffness at V = {} m/s", V));
+        for (Eigen::Index i = 0; i < S.rows(); ++i) {
+            const cdouble lam = es.eigenvalues()(i);
+            if (lam.imag() != 0.0) continue;  // a complex pair (EigenSolver returns real eigenvalues with Im exactly 0)
+            const double a = std::abs(lam.real());
+            if (a < r.min_abs) {
+                r.min_abs = a;
+                r.null = Linv_.transpose().cast<cdouble>() * es.eigenvectors().col(i);
+            }
+            if (a <= band_) continue;
+            if (lam.real() < 0.0) {
+                r.sign = -r.sign;
+                ++r.n_neg;
+            }
+        }
+        if (!std::isfinite(r.min_abs)) r.min_abs = 0.0;  // no real eigenvalue at all (n even, all complex)
+        return r;
+    }
+
+private:
+    const ModalModel& m_;
+    MatXd Linv_;
+    double band_ = 0.0;
+};
+
+// the branch whose shape at speed index i best matches the vector (MAC)
+int bestBranch(const FlutterResult& r, std::size_t i, const VecXc& v) {
+    int best = 0;
+    double bm = -1.0;
+    for (const auto& b : r.modes) {
+        if (i >= b.points.size()) continue;
+        const double m = mac(b.points[i].shape, v);
+        if (m > bm) bm = m, best = b.index;
+    }
+    return best;
+}
+}  // namespace
+
+std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt) {
+    std::vector<FlutterPoint> pts;
+    const std::vector<double>& V = r.speeds;
+    if (V.empty() || r.modes.empty()) return pts;
+    const StaticStiffness st(model);
+    std::vector<StaticInertia> in;
+    in.reserve(V.size());
+    for (double v : V) in.push_back(st.at(v));
+    if (in.front().n_neg > 0) {
+        FlutterPoint fp;
+        fp.V = V.front();
+        fp.onset = true;
+        fp.below_range = true;
+        fp.divergence = true;
+        fp.extrapolated = in.front().held;
+        fp.mode = bestBranch(r, 0, in.front().null);
+        fp.shape = normalised(in.front().null);
+        pts.push_back(fp);
+    }
+    for (std::size_t i = 0; i + 1 < V.size(); ++i) {
+        if (in[i].sign == in[i + 1].sign) continue;
+        const double Va = V[i], Vb = V[i + 1];
+        auto fun = [&](double v) {
+            const StaticInertia s = st.at(v);
+            return s.sign * s.min_abs;
+        };
+        RootOptions ro;
+        ro.x_tol_rel = opt.crossing_tolerance;
+        ro.max_iterations = 100;
+        const RootResult rr = findRoot(fun, Va, Vb, in[i].sign * in[i].min_abs, in[i + 1].sign * in[i + 1].min_abs, ro);
+        FlutterPoint fp;
+        fp.divergence = true;
+        fp.onset = in[i + 1].n_neg > in[i].n_neg;
+        fp.interval = static_cast<int>(i);
+        fp.converged = rr.converged;
+        fp.V = rr.converged ? rr.x : 0.5 * (Va + Vb);
+        const StaticInertia at = st.at(fp.V);
+        fp.extrapolated = at.held;
+        fp.shape = normalised(at.null);
+        fp.mode = bestBranch(r, fp.onset ? i + 1 : i, at.null);
+        pts.push_back(fp);
+    }
+    return pts;
+}
+
+namespace {
+// The static divergence points of the static stiffness replace the tracked branches' divergence crossings
+// (the tracker sees a divergence only when it holds the real unstable root; the static stiffness never misses
+// one). A branch unstable at the first speed keeps its tracked below_range point.
+template <class Warn>
+void mergeDivergence(const ModalModel& model, FlutterResult& res, const SolverOptions& opt, Warn&& warn) {
+    std::vector<FlutterPoint> kept;
+    bool belowDivergence = false;
+    for (const auto& fp : res.flutter_points) {
+        if (fp.divergence && !fp.below_range) continue;
+        belowDivergence = belowDivergence || (fp.divergence && fp.below_range);
+        kept.push_back(fp);
+    }
+    for (const auto& fp : findDivergencePoints(model, res, opt)) {
+        if (fp.below_range) {
+            if (belowDivergence) continue;
+            warn(fmt::format("flutter ({}): the static stiffness K - A(V, 0) has a negative eigenvalue already at the first "
+                             "speed V = {:.6g} m/s (divergence at or below it, mode {}); lower the start of the speed range",
+                             toString(opt.method), fp.V, fp.mode + 1));
+        } else if (!fp.converged) {
+            warn(fmt::format("flutter ({}): divergence near V = {:.6g} m/s (mode {}): the static stiffness's sign change was "
+                             "not located, using the middle of the bracketing speeds",
+                             toString(opt.method), fp.V, fp.mode + 1));
+        }
+        kept.push_back(fp);
+    }
+    res.flutter_points = std::move(kept);
+}
+}  // namespace
+
 FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& speeds, const SolverOptions& opt) {
     model.validate();
     if (speeds.empty()) throw Error("flutter: the speed list is empty");
@@ -634,51 +805,38 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
                                        toString(opt.method), fp.mode + 1, fp.V, fp.divergence ? " (divergence, f = 0)" : ""));
             continue;
         }
-        if (!opt.refine_crossings) continue;
-        // bracket [V_i, V_i+1] of this crossing on its branch; TOMS 748 on sigma(V), each evaluation a root
-        // refined from the nearer bracketing root with the prediction interpolated in V
+        // static divergence is located on the static stiffness itself (findDivergencePoints, merged below)
+        if (fp.divergence) continue;
         const auto& pts = res.modes[fp.mode].points;
         const std::size_t i = static_cast<std::size_t>(fp.interval);
         if (fp.interval < 0 || i + 1 >= pts.size()) continue;
+        fp.extrapolated = pts[i].extrapolated || pts[i + 1].extrapolated;
+        if (!opt.refine_crossings) continue;
+        // bracket [V_i, V_i+1] of this crossing on its branch; TOMS 748 on sigma(V), each evaluation a root
+        // refined from the nearer bracketing root with the prediction interpolated in V
         const double Va = pts[i].V, Vb = pts[i + 1].V;
         const Root ra = states[i][fp.mode], rb = states[i + 1][fp.mode];
         Root last = rb;
         std::string why;
-        std::function<double(double)> fun;
-        double fa = 0.0, fb = 0.0;
-        if (fp.divergence) {
-            // a real root passes through s = 0 where det T(0) = det(K - A(V, omega = 0)) = 0 (both methods); sigma
-            // itself is 0 on the whole oscillatory side of a conservative system and cannot bracket it
-            fun = [&](double V) {
-                const SpeedSystem sys(model, V, opt.method);
-                MatXc C1, C0;
-                sys.quadratic(0.0, C1, C0);
-                return Eigen::PartialPivLU<MatXc>(C0).determinant().real();
-            };
-            fa = fun(Va);
-            fb = fun(Vb);
-        } else {
-            fun = [&](double V) {
-                const double t = (V - Va) / (Vb - Va);
-                const Root& near = t < 0.5 ? ra : rb;
-                const cdouble sp = ra.s + t * (rb.s - ra.s);
-                const Root rm = tr.single(V, near, sp);
-                if (!rm.converged || mac(rm.q, near.q) < 0.5) {
-                    why = fmt::format("the root at V = {:.6g} m/s {}", V,
-                                      rm.converged ? "jumped to another mode (MAC < 0.5)" : "did not converge");
-                    return kNaN;
-                }
-                last = rm;
-                return rm.s.real();
-            };
-            fa = pts[i].sigma;
-            fb = pts[i + 1].sigma;
-        }
+        const std::function<double(double)> fun = [&](double V) {
+            const double t = (V - Va) / (Vb - Va);
+            const Root& near = t < 0.5 ? ra : rb;
+            const cdouble sp = ra.s + t * (rb.s - ra.s);
+            const Root rm = tr.single(V, near, sp);
+            if (!rm.converged || mac(rm.q, near.q) < 0.5) {
+                why = fmt::format("the root at V = {:.6g} m/s {}", V,
+                                  rm.converged ? "jumped to another mode (MAC < 0.5)" : "did not converge");
+                return kNaN;
+            }
+            last = rm;
+            return rm.s.real();
+        };
+        const double fa = pts[i].sigma, fb = pts[i + 1].sigma;
         RootOptions ro;
         ro.x_tol_rel = opt.crossing_tolerance;
         ro.max_iterations = 60;
         RootResult rr = findRoot(fun, Va, Vb, fa, fb, ro);
-        if (!rr.bracketed && !fp.divergence) {
+        if (!rr.bracketed) {
             // no sign change of sigma although the stability changes: one end lies inside the neutral band (e.g. the
             // first speed is the flutter speed itself): the crossing is that end
             const double sa = std::abs(fa), sb = std::abs(fb);
@@ -698,13 +856,13 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
         }
         fp.V = rr.x;
         fp.converged = true;
-        if (!fp.divergence) {
-            const Root rm = tr.single(rr.x, last, last.s);
-            fp.omega = rm.s.imag();
-            fp.f_hz = fp.omega / (2.0 * kPi);
-            if (rm.converged) fp.shape = normalised(rm.q);
-        }
+        const Root rm = tr.single(rr.x, last, last.s);
+        fp.omega = rm.s.imag();
+        fp.f_hz = fp.omega / (2.0 * kPi);
+        if (rm.converged) fp.shape = normalised(rm.q);
+        fp.extrapolated = SpeedSystem(model, rr.x, opt.method).extrapolated(std::max(fp.omega, 0.0));
     }
+    if (opt.find_flutter_points) mergeDivergence(model, res, opt, [&](std::string m) { tr.warnMessage(std::move(m)); });
     std::sort(res.flutter_points.begin(), res.flutter_points.end(),
               [](const FlutterPoint& x, const FlutterPoint& y) { return x.V < y.V; });
     return res;

@@ -13,10 +13,12 @@
 //  - strip theory (Theodorsen sections, sea level rho = 1.225): Goland's flutter point
 //    V_F = 137.2 m/s, omega_F = 70.7 rad/s (Goland 1945; Patil et al. 2001 find 135.6 m/s, 70.2 rad/s):
 //    within 3 % (the two published strip values differ by 1.2 %; beam modes and the g-method add < 1 %);
-//  - 3-D aerodynamics: SHARPy's linear UVLM Goland case (tests/linear/goland_wing, rho = 1.02 kg/m^3) asserts
-//    V_F = 169 m/s within 1 %; DLM and UVLM are the same potential-flow model. Our lattice: 24 x 12 boxes with
-//    the symmetric image (root wall); 12 x 8 boxes give 165.8 m/s, 24 x 12 give 168.3 m/s, so 2.5 % is allowed
-//    (discretisation of both codes, their 1 %, our k table).
+//  - 3-D aerodynamics: SHARPy's linear UVLM Goland case (tests/linear/goland_wing/test_goland_flutter.py,
+//    rho = 1.02 kg/m^3, a 16 x 32 lattice) asserts flutter_ref_speed = 166 m/s "at current discretisation" within
+//    1 % (the value it has asserted since 2019; 169 m/s, quoted here before, is not that test's reference); DLM
+//    and UVLM are the same potential-flow model. Our lattice: 24 x 12 boxes with the symmetric image (root wall);
+//    12 x 8 boxes give 165.8 m/s, 24 x 12 give 168.3 m/s (+1.4 %), so 2.5 % is allowed (discretisation of both
+//    codes, their 1 %, our k table).
 // The DLM must raise the flutter speed above strip theory (3-D tip relief), as both references show.
 #include "goland_beam.hpp"
 #include "whirl/dlm/aero.hpp"
@@ -127,7 +129,7 @@ TEST(DlmGoland, FlutterDlmAgainstStripTheory) {
             EXPECT_NEAR(vs, 137.2, 0.03 * 137.2);
             EXPECT_NEAR(ws, 70.7, 0.03 * 70.7);
         } else {
-            EXPECT_NEAR(vd, 169.0, 0.025 * 169.0);
+            EXPECT_NEAR(vd, 166.0, 0.025 * 166.0);
         }
     }
 }

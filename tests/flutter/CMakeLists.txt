@@ -11,7 +11,9 @@ add_executable(test_flutter
   test_solver_trust.cpp
   test_nastran_model.cpp
   test_tm_checks.cpp
-  test_steady_loads.cpp)
+  test_steady_loads.cpp
+  test_divergence.cpp
+  test_pk_terms.cpp)
 target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gtest_main)
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)

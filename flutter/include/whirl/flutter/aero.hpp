@@ -21,6 +21,9 @@ struct AirframeAero {
     double rho = 0.0;         // air density [kg/m^3]
     std::function<MatXc(double k)> Q;
     std::function<MatXc(double k)> dQdk;
+    // The lowest reduced frequency of Q's data (a table starting above k = 0); the static (k = 0) stiffness of
+    // the flutter equation takes Q there when the table has no k = 0 entry.
+    double k_min = 0.0;
 };
 
 // Theodorsen typical section, plunge h (positive DOWN, m) and pitch alpha (nose up, rad) about the

@@ -32,6 +32,22 @@ public:
     // gyroscopic matrix and sums of them), return true and fill H0, H1; the solvers then project them
     // onto the modes once per speed instead of once per iteration. Default: false (H0, H1 untouched).
     virtual bool affine(double V, Mat6c& H0, Mat6c& H1) const { return false; }
+    // Every model is split per speed into the part that is exactly affine in omega and a general (tabulated)
+    // rest: H(V, omega) = H0(V) + i omega H1(V) + Hg(V, omega). The solvers continue the affine part exactly
+    // (H0 + s H1) and freeze or expand only Hg, so a sum of an identified TM and a gyroscopic matrix keeps the
+    // gyroscopic term's exact frequency dependence. split() fills H0, H1 and returns whether Hg is non-zero;
+    // generalH and generalDHdomega evaluate Hg and dHg/domega. Defaults: an affine model has Hg = 0, any other
+    // model is all general (H0 = H1 = 0, Hg = H). Sums split part by part.
+    virtual bool split(double V, Mat6c& H0, Mat6c& H1) const;
+    virtual Mat6c generalH(double V, double omega) const;
+    virtual Mat6c generalDHdomega(double V, double omega) const;
+    // Whether H(V, omega) lies outside the data the model was built from (a TM evaluated beyond its speed or
+    // frequency table by an allowed extrapolation): a root or crossing found there is marked extrapolated.
+    virtual bool extrapolated(double V, double omega) const { return false; }
+    // The lowest circular frequency [rad/s] of the model's data (a TM table starting above 0 Hz); 0 for models
+    // defined down to omega = 0. The static (omega = 0) stiffness of the flutter equation takes a tabulated term
+    // there when its table has no 0 entry.
+    virtual double lowestOmega() const { return 0.0; }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -202,6 +218,8 @@ public:
                        TabulatedTmOptions opt = {});
     Mat6c H(double V, double omega) const override;
     std::string describe() const override;
+    bool extrapolated(double V, double omega) const override;  // V above the last speed, f outside the table
+    double lowestOmega() const override { return 2.0 * kPi * f_.front(); }
     double vMin() const { return V_.front(); }
     double vMax() const { return V_.back(); }
 
@@ -238,6 +256,7 @@ public:
     Mat6c dHdomega(double V, double omega) const override;
     std::string describe() const override;
     bool affine(double V, Mat6c& H0, Mat6c& H1) const override;
+    bool extrapolated(double V, double omega) const override;  // V above the last speed
     double torqueMoment(double V) const;  // M0_x(V) [N m]
 
 private:
@@ -254,6 +273,11 @@ public:
     Mat6c dHdomega(double V, double omega) const override;
     std::string describe() const override;
     bool affine(double V, Mat6c& H0, Mat6c& H1) const override;  // true when every part is affine
+    bool split(double V, Mat6c& H0, Mat6c& H1) const override;    // the parts' affine terms summed
+    Mat6c generalH(double V, double omega) const override;        // the parts' general terms summed
+    Mat6c generalDHdomega(double V, double omega) const override;
+    bool extrapolated(double V, double omega) const override;     // any part extrapolated
+    double lowestOmega() const override;                           // the largest of the parts'
 
 private:
     std::vector<std::shared_ptr<const PropellerModel>> parts_;

@@ -59,6 +59,9 @@ struct RootPoint {
     VecXc shape;          // eigenvector, normalised to unit 2-norm, largest component real
     bool oscillatory = true;  // false: omega ~ 0 (divergence or overdamped root), g undefined
     bool converged = true;
+    // A propeller term was evaluated outside its data at this root (a TM extrapolated beyond its speed or
+    // frequency table, where the model file allows it): the root rests on extrapolated data.
+    bool extrapolated = false;
     int iterations = 0;
 };
 
@@ -82,8 +85,13 @@ struct FlutterPoint {
     // linear interpolation between the two bracketing speeds, or the start of the range when below_range).
     bool converged = true;
     int interval = -1;  // i of the bracketing speeds [V_i, V_i+1] on the branch (-1: below_range)
+    // The point rests on extrapolated propeller data (a TM beyond its speed or frequency table, or, for a
+    // divergence, a table without its omega = 0 entry, held at its lowest frequency): never a clean point.
+    bool extrapolated = false;
     // eigenvector at the point (refined root; else the root on the unstable side), for the whirl direction
     VecXc shape;
+    // located, inside the speed range and on the propellers' own data
+    bool clean() const { return converged && !extrapolated && !below_range; }
 };
 
 struct FlutterResult {
@@ -101,6 +109,16 @@ struct FlutterResult {
 // Solves the flutter equation over `speeds` (m/s, increasing, >= 0; V > 0 when the model has airframe
 // aerodynamics). Throws whirl::Error on invalid input (model validated first).
 FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& speeds, const SolverOptions& opt = {});
+
+// Static divergence of the flutter equation, independent of the root tracking: the speeds where the real
+// static stiffness T(0) = K - A(V, 0) becomes singular, i.e. where a real eigenvalue lambda of M^-1 T(0) changes
+// sign (the sign of det T(0), taken as the product of the signs of the real eigenvalues, so it neither over-
+// nor underflows for tens of modes; eigenvalues within 1e-9 of the largest structural one are zero, i.e.
+// rigid-body modes without aerodynamic stiffness, and count for neither sign). Each sign change between two
+// speeds is located by TOMS 748 on sign(det) min|lambda| and assigned to the branch whose shape at the
+// unstable-side speed best matches the null vector (MAC); onset when the number of negative eigenvalues grows.
+// A static stiffness already singular-unstable at the first speed (negative eigenvalues) is a below_range point.
+std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt = {});
 
 // Changes of stability on tracked branches (g for oscillatory roots, sigma otherwise; values within the
 // neutral band count as stable), located by linear interpolation in V, plus branches unstable at the first
