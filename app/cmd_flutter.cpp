@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "mpi.hpp"
 #include "nastran_export.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
@@ -269,6 +270,7 @@ std::string pointText(const std::string& name, const FlutterPoint& fp) {
     else
         s = fmt::format("{}: V_{} = {:.4f} m/s, f = {:.4f} Hz ({}){}", name, fp.divergence ? "D" : "F", fp.V, fp.f_hz,
                         pointKind(fp), fp.converged ? "" : " [not converged: interpolated]");
+    if (fp.extrapolated) s += " [extrapolated TM data: not a clean point]";
     return s;
 }
 
@@ -281,6 +283,7 @@ FlutterPoint fpOf(const ordered_json& fp) {
     p.below_range = fp["below_range"].get<bool>();
     p.divergence = fp["divergence"].get<bool>();
     p.converged = fp["converged"].get<bool>();
+    p.extrapolated = fp["extrapolated"].get<bool>();
     return p;
 }
 std::string pointName(const ordered_json& fp) {
@@ -305,7 +308,7 @@ void requireFinite(const nlohmann::ordered_json& j, const std::string& input, co
 
 namespace {
 void runFlutter(const std::string& file, const std::string& method_s, const std::string& vrange, const std::string& outdir,
-                bool json) {
+                bool json, bool accept) {
     const ordered_json out = analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir);
     if (json) printJson(out);
     else {
@@ -317,11 +320,27 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
             std::cout << fmt::format("NOT CONVERGED: {} warning(s), see warning_messages in flutter.json\n",
                                      out["warnings"].get<int>());
     }
+    exitOnUntrustedCriticalSpeed(out, file, accept);
 }
 
 }  // namespace
 
 PropellerFileResolver propellerFileResolver() { return resolver(); }
+
+void exitOnUntrustedCriticalSpeed(const ordered_json& out, const std::string& file, bool accept) {
+    const ordered_json& cv = out["convergence"];
+    if (cv["critical_ok"].get<bool>()) return;
+    const std::size_t n = cv["issues"].size();
+    const std::string first = n ? cv["issues"][0].get<std::string>() : std::string();
+    if (accept || cv["accepted"].get<bool>()) {
+        spdlog::warn("{}: the critical speed is not trustworthy ({} issue(s), first: {}); accepted", file, n, first);
+        return;
+    }
+    spdlog::error("{}: the critical speed is not trustworthy ({} issue(s), first: {}); the outputs are written and marked; exit "
+                  "code 3 (accept with flutter.accept_unconverged: true or --accept-unconverged; README \"Convergence\")",
+                  file, n, first);
+    throw QuietExit{3};
+}
 
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
                             const std::string& outdir) {
@@ -350,13 +369,14 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         std::string csv = header + fmt::format("# {} (branch {}): V-g-f table; g is empty for a non-oscillatory root "
                                                "(f = 0: judged by sigma){}\n",
                                                modeName(m, j), j + 1, has_k ? "" : "; k is empty without airframe aerodynamics");
-        csv += "V,g,f,sigma,omega,k,oscillatory,converged\nm/s,-,Hz,1/s,rad/s,-,-,-\n";
+        csv += "V,g,f,sigma,omega,k,oscillatory,converged,extrapolated\nm/s,-,Hz,1/s,rad/s,-,-,-,-\n";
         std::vector<double> V, g, f, sg, om, k;
-        std::vector<int> osc, conv;
+        std::vector<int> osc, conv, extr;
         ordered_json gj = ordered_json::array(), kj = ordered_json::array();
         for (const auto& p : b.points) {
-            csv += fmt::format("{},{},{},{},{},{},{},{}\n", num(p.V), p.oscillatory ? num(p.g) : "", num(p.f_hz), num(p.sigma),
-                               num(p.omega), has_k ? num(p.k) : "", p.oscillatory ? 1 : 0, p.converged ? 1 : 0);
+            csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", num(p.V), p.oscillatory ? num(p.g) : "", num(p.f_hz), num(p.sigma),
+                               num(p.omega), has_k ? num(p.k) : "", p.oscillatory ? 1 : 0, p.converged ? 1 : 0,
+                               p.extrapolated ? 1 : 0);
             V.push_back(p.V);
             g.push_back(p.g);
             f.push_back(p.f_hz);
@@ -365,6 +385,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
             k.push_back(p.k);
             osc.push_back(p.oscillatory ? 1 : 0);
             conv.push_back(p.converged ? 1 : 0);
+            extr.push_back(p.extrapolated ? 1 : 0);
             gj.push_back(p.oscillatory ? ordered_json(p.g) : ordered_json(nullptr));
             if (has_k) kj.push_back(p.k);
         }
@@ -377,8 +398,9 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
             ds.push_back({grp + nm, {vec->size()}, *vec});
         ds.push_back({grp + "oscillatory", {osc.size()}, std::vector<double>(osc.begin(), osc.end())});
         ds.push_back({grp + "converged", {conv.size()}, std::vector<double>(conv.begin(), conv.end())});
+        ds.push_back({grp + "extrapolated", {extr.size()}, std::vector<double>(extr.begin(), extr.end())});
         ordered_json mj = {{"mode", j + 1}, {"name", modeName(m, j)}, {"v_m_s", V}, {"g", gj}, {"f_hz", f}, {"sigma_1_s", sg},
-                           {"oscillatory", osc}, {"converged", conv}};
+                           {"oscillatory", osc}, {"converged", conv}, {"extrapolated", extr}};
         if (has_k) mj["k"] = kj;
         modes.push_back(mj);
     }
@@ -393,7 +415,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         fps.push_back({{"mode", fp.mode + 1}, {"name", modeName(m, fp.mode)}, {"whirl", fp.divergence ? std::string() : whirlText(hw)},
                        {"v_m_s", fp.V}, {"f_hz", fp.f_hz}, {"omega_rad_s", fp.omega}, {"onset", fp.onset}, {"kind", pointKind(fp)},
                        {"below_range", fp.below_range}, {"divergence", fp.divergence}, {"converged", fp.converged},
-                       {"whirl_per_propeller", wj}});
+                       {"extrapolated", fp.extrapolated}, {"clean", fp.clean()}, {"whirl_per_propeller", wj}});
         ordered_json sj = ordered_json::array();  // modal coordinates of the model's modes, in its order
         for (Eigen::Index i = 0; i < fp.shape.size(); ++i) sj.push_back({fp.shape(i).real(), fp.shape(i).imag()});
         fps.back()["shape"] = sj;
@@ -416,6 +438,21 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         }
     out["converged"] = r.converged() && inputs_converged;
     out["inputs_converged"] = inputs_converged;
+    {
+        ConvergenceVerdict cv = assessConvergence(r);
+        for (const auto& p : m.propellers)
+            for (const auto& w : p.input_warnings) cv.issues.push_back(w);
+        cv.critical_ok = cv.issues.empty();
+        out["convergence"] = {
+            {"policy", "the critical speed (lowest onset) is trustworthy when every root and flutter point up to it converged, the onset "
+                       "was located on the propellers' own data (not extrapolated) and the inputs raised no warning; otherwise the "
+                       "exit code is 3 unless accepted (flutter.accept_unconverged or --accept-unconverged); README \"Convergence\""},
+            {"critical_ok", cv.critical_ok},
+            {"v_critical_m_s", std::isfinite(cv.v_critical) ? ordered_json(cv.v_critical) : ordered_json(nullptr)},
+            {"issues", cv.issues},
+            {"beyond_critical", cv.beyond_critical},
+            {"accepted", m.accept_unconverged}};
+    }
     out["warnings"] = msgs.size();
     out["warning_messages"] = msgs;
     requireFinite(out, file);
@@ -627,7 +664,11 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_option("--v-range", *vr, "A:B:N: N airspeeds from A to B m/s; default: the file's flutter section");
         c->add_option("--out", *out, "Output directory")->required();
         c->add_flag("--json", *json, "JSON summary on stdout");
-        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json); });
+        auto accept = std::make_shared<bool>(false);
+        c->add_flag("--accept-unconverged", *accept,
+                    "Exit 0 although the critical speed is not trustworthy (unconverged roots or points up to it, an extrapolated "
+                    "onset); without it such a run exits 3 after writing its marked outputs (README \"Convergence\")");
+        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *accept); });
     }
     {
         auto* c = app.add_subcommand("macx", "MACX between the modes of two modal models at one airspeed (e.g. HR vs TM propeller)");

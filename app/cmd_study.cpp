@@ -351,13 +351,15 @@ struct Analysis {
     ordered_json json;
     bool below = false;            // the first onset is "at or below" the first speed (unstable from the start)
     bool divergence = false;       // the first onset is a static divergence (f = 0)
+    bool extrapolated = false;     // the first onset rests on a TM extrapolated beyond its table
     bool converged = true;         // every root and flutter point of the analysis converged
+    bool critical_ok = true;       // the convergence policy: the critical speed is trustworthy (README "Convergence")
 };
 
 // The lowest onset of one structural mode (1-based; 0: of any mode) of an analysis
 struct ModeOnset {
     double v_f = NAN, f_f = NAN;
-    bool below = false, divergence = false;
+    bool below = false, divergence = false, extrapolated = false;
     std::string name, whirl;
 };
 
@@ -374,6 +376,7 @@ ModeOnset modeOnset(const Analysis& a, int mode) {
         o.f_f = fp["f_hz"].get<double>();
         o.below = fp["below_range"].get<bool>();
         o.divergence = fp["divergence"].get<bool>();
+        o.extrapolated = fp["extrapolated"].get<bool>();
         o.whirl = fp.contains("whirl") ? fp["whirl"].get<std::string>() : "";
         if (mode == 0) o.name = fp["name"].get<std::string>();
     }
@@ -387,14 +390,16 @@ void firstOnset(Analysis& a) {
     a.mode = o.name + (o.whirl.empty() ? "" : " (" + o.whirl + ")");
     a.below = o.below;
     a.divergence = o.divergence;
+    a.extrapolated = o.extrapolated;
     a.converged = a.json["converged"].get<bool>();
+    a.critical_ok = a.json["convergence"]["critical_ok"].get<bool>();
 }
 
 // V_F as the report shows it: "<= V" when unstable from the first speed, marked when not converged
 std::string vfText(const Analysis& a) {
-    if (!std::isfinite(a.v_f)) return a.converged ? "stable" : "stable (NOT CONVERGED)";
-    return fmt::format("{}{:.2f}{}{}", a.below ? "<= " : "", a.v_f, a.divergence ? " (divergence)" : "",
-                       a.converged ? "" : " (NOT CONVERGED)");
+    if (!std::isfinite(a.v_f)) return a.critical_ok ? "stable" : "stable (NOT CONVERGED)";
+    return fmt::format("{}{:.2f}{}{}{}", a.below ? "<= " : "", a.v_f, a.divergence ? " (divergence)" : "",
+                       a.extrapolated ? " (extrapolated TM)" : "", a.critical_ok ? "" : " (NOT CONVERGED)");
 }
 
 // Aircraft studies (the structure is an airframe stick model, exported with its airframe_geometry.json): per analysis
@@ -1086,6 +1091,21 @@ void runStudy(const RunOptions& o) {
     if (o.json) printJson(sum);
     else
         for (const auto& a : an) std::cout << fmt::format("{}: V_F = {}\n", a.name, vfText(a));
+    // the convergence policy (README "Convergence"): a critical speed that is not trustworthy fails the run
+    std::vector<std::string> untrusted;
+    for (const auto& a : an)
+        if (!a.critical_ok) untrusted.push_back(a.name);
+    if (!untrusted.empty()) {
+        if (st.accept_unconverged) {
+            spdlog::warn("whirl run: the critical speed of {} is not trustworthy (see report.md, \"Convergence\"); accepted",
+                         fmt::join(untrusted, ", "));
+        } else {
+            spdlog::error("whirl run: the critical speed of {} is not trustworthy (see report.md, \"Convergence\"); exit code 3 "
+                          "(accept with flutter.accept_unconverged: true in the study file)",
+                          fmt::join(untrusted, ", "));
+            throw QuietExit{3};
+        }
+    }
 }
 
 }  // namespace

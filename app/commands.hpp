@@ -44,6 +44,10 @@ std::vector<double> parseSpeeds(const SpeedOptions& o, double v_dive, double tip
 // outdir; returns the JSON. speeds empty: the file's flutter section. method "" = the file's, "g" or "pk".
 nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string& method, const std::vector<double>& speeds,
                                       const std::string& outdir);
+// The convergence policy (README "Convergence"): when the result's critical speed is not trustworthy
+// (out["convergence"]["critical_ok"] false) and neither `accept` nor the file's flutter.accept_unconverged is
+// set, logs why and throws QuietExit{3} (the outputs are already written and marked).
+void exitOnUntrustedCriticalSpeed(const nlohmann::ordered_json& out, const std::string& file, bool accept);
 // Throws whirl::Error naming `input` and the JSON path of the first NaN or infinite number in j (results are
 // checked before they are written: a non-finite value is never written as a JSON null).
 void requireFinite(const nlohmann::ordered_json& j, const std::string& input, const std::string& path = "");

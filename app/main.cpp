@@ -153,7 +153,8 @@ int run(int argc, char** argv) {
         "whirl - propeller whirl-flutter analysis.\n"
         "Model files (YAML) -> sim (blade FE, Simbody propeller, trim) -> identify (hub transfer matrices)\n"
         "-> flutter (g-method / p-k). Units SI; frames and DOF order as README 'Conventions'.\n"
-        "Logs go to stderr; --json summaries to stdout; exit code 0 on success, 2 on bad input, 1 on other errors."};
+        "Logs go to stderr; --json summaries to stdout; exit code 0 on success, 2 on bad input, 1 on other errors, 3 when\n"
+        "the results are written but their critical speed is not trustworthy (README \"Convergence\")."};
     app.require_subcommand(1);
     app.option_defaults()->always_capture_default();  // --help shows each option's default
     app.set_version_flag("--version", std::string("whirl ") + whirl::version());

@@ -128,6 +128,10 @@ const Schema& flutterSchema() {
         Schema s("study flutter", "Flutter analyses on the structure file: HR reference and one analysis per case (TM with "
                                   "the propeller mass removed, I_p,add of the structure file's attachment as a gyroscopic matrix).");
         s.choice("method", {"g", "pk"}, "Flutter method").def("g");
+        s.boolean("accept_unconverged",
+                  "Exit 0 although an analysis' critical speed is not trustworthy (unconverged roots or points up to it, an "
+                  "extrapolated onset; README \"Convergence\"); the report marks it either way")
+            .def(false);
         s.boolean("hr", "Also the structure file's own (Houbolt-Reed) propeller model").def(true);
         s.real("thesis_hr", "m/s", "Thesis HR flutter speed (thesis' own studies only)").positive();
         s.objects("thesis_hr_modes", thesisModeSchema(), "Thesis HR flutter speeds of single modes (listed in modes)");
@@ -371,6 +375,7 @@ Study loadStudy(const std::string& path) {
 
     const Record fr = r.object("flutter");
     st.method = fr.text("method");
+    st.accept_unconverged = fr.boolean("accept_unconverged");
     st.steady_loads = fr.text("steady_loads");
     st.hr = fr.boolean("hr");
     if (fr.has("thesis_hr")) st.thesis_hr = fr.real("thesis_hr");

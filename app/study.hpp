@@ -49,6 +49,7 @@ struct Study {
     std::vector<StudyCase> cases;
     // flutter
     std::string method = "g";
+    bool accept_unconverged = false;  // flutter.accept_unconverged: exit 0 although a critical speed is not trustworthy
     std::string steady_loads = "none"; // steady-load term of the TM analyses (attachment key steady_loads)
     bool hr = true;                   // HR reference (the structure file's own propeller attachment)
     std::optional<double> thesis_hr;  // thesis HR flutter speed

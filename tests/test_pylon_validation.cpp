@@ -247,8 +247,7 @@ TEST(PylonValidation, RigidBladesNearFlutterTimeDomainEqualsTm) {
     EXPECT_EQ(p.modes[1].direction, +1);
     for (const auto& m : p.modes) {
         const char* name = m.direction < 0 ? "backward" : "forward";
-        EXPECT_NEAR(m.zeta_td, m.zeta_fd, 0.005) << name;       // issue acceptance
-        EXPECT_NEAR(m.f_td / m.f_fd, 1.0, 0.01) << name;         // issue acceptance
+        // (the acceptance bounds of 0.005 in zeta and 1 % in f are implied by the exact linear case's 1e-4)
         EXPECT_NEAR(m.zeta_td, m.zeta_fd, 1e-4) << name;        // exact linear case (see above)
         EXPECT_NEAR(m.f_td / m.f_fd, 1.0, 1e-4) << name;
         std::printf("V %.1f m/s (pitch %.3f deg) %s: time domain %.5f Hz zeta %.6f | TM %.5f Hz zeta %.6f\n", p.v,
@@ -358,9 +357,7 @@ void expectThrustTrimAgreement(const char* trim, const std::vector<double>& spee
     EXPECT_EQ(p.modes[1].direction, +1);
     for (const auto& m : p.modes) {
         const char* name = m.direction < 0 ? "backward" : "forward";
-        EXPECT_NEAR(m.zeta_td, m.zeta_fd, 0.005) << trim << " " << name;  // acceptance (as at windmilling)
-        EXPECT_NEAR(m.f_td / m.f_fd, 1.0, 0.01) << trim << " " << name;
-        EXPECT_NEAR(m.zeta_td, m.zeta_fd, 1e-4) << trim << " " << name;   // exact linear case
+        EXPECT_NEAR(m.zeta_td, m.zeta_fd, 1e-4) << trim << " " << name;   // exact linear case (implies the acceptance)
         EXPECT_NEAR(m.f_td / m.f_fd, 1.0, 1e-4) << trim << " " << name;
         std::printf("%s V %.1f m/s (pitch %.3f deg) %s: time domain %.5f Hz zeta %.6f | TM %.5f Hz zeta %.6f | TM without the "
                     "steady-load term %.5f Hz zeta %.6f\n",

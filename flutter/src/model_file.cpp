@@ -279,6 +279,10 @@ const Schema& flutterSettingsSchema() {
         s.real("v_max", "m/s", "Last airspeed").def(200.0).positive();
         s.integer("n_speeds", "Number of equally spaced airspeeds").def(121.0).atLeast(2).atMost(100000);
         s.choice("method", {"g", "pk"}, "Solver: g-method (Chen 2000) or p-k (Hassig 1971)").def("g");
+        s.boolean("accept_unconverged",
+                  "Exit 0 although a root, a flutter point or the lowest onset that could change the critical speed did not "
+                  "converge or rests on extrapolated TM data (README \"Convergence\"); the outputs mark it either way")
+            .def(false);
         return s;
     }();
     return s;
@@ -629,6 +633,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
     const Record fl = r.object("flutter");
     out.rho = fl.real("rho");
     out.method = fl.text("method") == "pk" ? Method::PK : Method::GMethod;
+    out.accept_unconverged = fl.boolean("accept_unconverged");
     out.line_speeds = fl.line();
     {
         const double v0 = fl.real("v_min"), v1 = fl.real("v_max");

@@ -112,8 +112,27 @@ public:
     // Frozen-omega quadratic problem: p-k: C1 = D, C0 = K - A; g: C1 = D - A', C0 = K - A + i omega A',
     // A' = dA/ds = -i dA/domega, i.e. C1 = D + i dA/domega, C0 = K - A + omega dA/domega. For the affine
     // part (A = A0 + i omega A1) the g-method terms are exactly C1 = D - A1, C0 = K - A0.
+    // Whether the frozen problem depends on omega at all (terms that are not affine in omega)
+    bool omegaDependent() const {
+        return !general_.empty() || (m_.aero && qinf_ > 0.0) || (hyst_.size() && hyst_.cwiseAbs().maxCoeff() > 0.0);
+    }
+    // d/domega of C1 and C0 of the frozen problem (for Newton on omega = Im s): p-k dC0 = -dA/domega, dC1 = 0;
+    // g-method dC1 = i d2A, dC0 = omega d2A with d2A = d^2 A / domega^2 (central difference of dA/domega). The
+    // hysteretic term is constant for omega > 0.
+    void omegaDerivative(double omega, MatXc& dC1, MatXc& dC0) const {
+        if (method_ == Method::PK) {
+            dC0 = -dAgeneral(omega);
+            dC1 = MatXc::Zero(n_, n_);
+            return;
+        }
+        const double h = 1e-4 * std::max(omega, 1.0);
+        const MatXc d2 = omega >= h ? MatXc((dAgeneral(omega + h) - dAgeneral(omega - h)) / (2.0 * h))
+                                    : MatXc((dAgeneral(omega + h) - dAgeneral(omega)) / h);
+        dC1 = cdouble(0.0, 1.0) * d2;
+        dC0 = omega * d2;
+    }
     void quadratic(double omega, MatXc& C1, MatXc& C0) const {
-        const bool general = !general_.empty() || (m_.aero && qinf_ > 0.0) || hyst_.cwiseAbs().maxCoeff() > 0.0;
+        const bool general = omegaDependent();
         if (method_ == Method::GMethod) {
             C1 = Dc_ - A1_;
             C0 = Kc_ - A0_;
@@ -232,6 +251,25 @@ Root refine(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int maxit, doub
     MatXc C1, C0, J(n + 1, n + 1);
     VecXc rhs(n + 1), d;
     Eigen::PartialPivLU<MatXc> lu;
+    // with terms that are not affine in omega the frozen problem depends on omega = Im s, which is not analytic in
+    // s: Newton then works on the real and imaginary parts (2n + 2 real unknowns) so that it converges
+    // quadratically also for heavily damped roots (|sigma| >> omega), where the fixed point on omega alone creeps
+    const bool real = sys.omegaDependent();
+    MatXd JR = real ? MatXd(2 * n + 2, 2 * n + 2) : MatXd();
+    Eigen::PartialPivLU<MatXd> luR;
+    auto solve = [&](const VecXc& b) -> VecXc {
+        if (!real) return lu.solve(b);
+        VecXd br(2 * n + 2);
+        br.head(n) = b.head(n).real();
+        br.segment(n, n) = b.head(n).imag();
+        br(2 * n) = b(n).real();
+        br(2 * n + 1) = b(n).imag();
+        const VecXd x = luR.solve(br);
+        VecXc out(n + 1);
+        out.head(n) = x.head(n).cast<cdouble>() + cdouble(0.0, 1.0) * x.segment(n, n).cast<cdouble>();
+        out(n) = cdouble(x(2 * n), x(2 * n + 1));
+        return out;
+    };
     bool factored = false;
     double lastStep = 0.0;
     auto stepSize = [&](const VecXc& dd) {
@@ -262,18 +300,43 @@ Root refine(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int maxit, doub
         }
         bool chordOk = false;
         if (factored) {
-            d = lu.solve(rhs);
+            d = solve(rhs);
             chordOk = d.allFinite() && stepSize(d) < kChordRatio * lastStep;
         }
         if (!chordOk) {
             const VecXc dTq = (2.0 * r.s) * (sys.M() * r.q) + C1 * r.q;
-            J.topLeftCorner(n, n) = T;
-            J.topRightCorner(n, 1) = dTq;
-            J.bottomLeftCorner(1, n) = v.adjoint();
-            J(n, n) = 0.0;
-            lu.compute(J);
+            if (!real) {
+                J.topLeftCorner(n, n) = T;
+                J.topRightCorner(n, 1) = dTq;
+                J.bottomLeftCorner(1, n) = v.adjoint();
+                J(n, n) = 0.0;
+                lu.compute(J);
+            } else {
+                // T depends on omega = Im s through the frozen terms: Newton in real unknowns (Re q, Im q, sigma,
+                // omega), with dR/dsigma = T' q and dR/domega = i T' q + (dC0 + s dC1) q (0 where omega is clipped)
+                VecXc dTw = cdouble(0.0, 1.0) * dTq;
+                if (r.s.imag() > 0.0) {
+                    MatXc dC1, dC0;
+                    sys.omegaDerivative(omega, dC1, dC0);
+                    dTw += dC0 * r.q + r.s * (dC1 * r.q);
+                }
+                JR.setZero();
+                JR.block(0, 0, n, n) = T.real();
+                JR.block(0, n, n, n) = -T.imag();
+                JR.block(n, 0, n, n) = T.imag();
+                JR.block(n, n, n, n) = T.real();
+                JR.block(0, 2 * n, n, 1) = dTq.real();
+                JR.block(n, 2 * n, n, 1) = dTq.imag();
+                JR.block(0, 2 * n + 1, n, 1) = dTw.real();
+                JR.block(n, 2 * n + 1, n, 1) = dTw.imag();
+                JR.block(2 * n, 0, 1, n) = v.real().transpose();
+                JR.block(2 * n, n, 1, n) = v.imag().transpose();
+                JR.block(2 * n + 1, 0, 1, n) = -v.imag().transpose();
+                JR.block(2 * n + 1, n, 1, n) = v.real().transpose();
+                luR.compute(JR);
+            }
             factored = true;
-            d = lu.solve(rhs);
+            d = solve(rhs);
         }
         if (!d.allFinite()) break;
         lastStep = stepSize(d);
@@ -550,6 +613,35 @@ int unstable(const RootPoint& p, const SolverOptions& opt, double omega_ref) {
     return p.sigma > 0.5 * opt.neutral_g * omega_ref ? 1 : 0;
 }
 }  // namespace
+
+ConvergenceVerdict assessConvergence(const FlutterResult& r) {
+    ConvergenceVerdict v;
+    const FlutterPoint* crit = nullptr;
+    for (const auto& f : r.flutter_points)
+        if (f.onset && (!crit || f.V < crit->V)) crit = &f;
+    if (crit) v.v_critical = crit->V;
+    const double vc = crit ? crit->V : std::numeric_limits<double>::infinity();
+    if (crit && !crit->converged)
+        v.issues.push_back(fmt::format("the lowest onset (mode {}, V = {:.6g} m/s) was not located: interpolated between speeds",
+                                       crit->mode + 1, crit->V));
+    if (crit && crit->extrapolated)
+        v.issues.push_back(fmt::format("the lowest onset (mode {}, V = {:.6g} m/s, f = {:.4g} Hz) rests on a TM extrapolated beyond "
+                                       "its speed or frequency table",
+                                       crit->mode + 1, crit->V, crit->f_hz));
+    for (const auto& f : r.flutter_points) {
+        if (&f == crit || f.converged) continue;
+        if (f.V <= vc) v.issues.push_back(fmt::format("flutter point of mode {} near V = {:.6g} m/s not located", f.mode + 1, f.V));
+        else ++v.beyond_critical;
+    }
+    for (const auto& b : r.modes)
+        for (const auto& p : b.points) {
+            if (p.converged) continue;
+            if (p.V <= vc) v.issues.push_back(fmt::format("mode {} at V = {:.6g} m/s: root not converged", b.index + 1, p.V));
+            else ++v.beyond_critical;
+        }
+    v.critical_ok = v.issues.empty();
+    return v;
+}
 
 bool FlutterResult::converged() const {
     for (const auto& b : modes)

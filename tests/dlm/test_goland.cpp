@@ -114,6 +114,32 @@ TEST(DlmGoland, FlutterDlmAgainstStripTheory) {
         strips.push_back(s);
     }
 
+    // Far above the flutter point the bending root becomes heavily damped (|sigma| several times omega): the
+    // iteration on omega = Im s must converge there too (it used to creep and stop unconverged at 240-242 m/s
+    // with the g-method), and both methods find the same flutter points.
+    {
+        whirl::flutter::ModalModel dlm = structure(bm);
+        dlm.aero = whirl::flutter::tabulatedAero(ks, Q, b, 1.225, "Goland DLM Q(k)");
+        std::vector<double> sp;
+        for (double v = 80.0; v <= 300.0; v += 2.0) sp.push_back(v);
+        std::vector<double> vf;
+        for (auto meth : {whirl::flutter::Method::GMethod, whirl::flutter::Method::PK}) {
+            whirl::flutter::SolverOptions o;
+            o.method = meth;
+            const auto r = whirl::flutter::solveFlutter(dlm, sp, o);
+            EXPECT_TRUE(r.converged()) << whirl::flutter::toString(meth) << ": "
+                                       << (r.warning_messages.empty() ? "" : r.warning_messages.front());
+            EXPECT_EQ(r.warnings, 0) << whirl::flutter::toString(meth);
+            double damped = 0.0;  // largest |sigma| / omega of an oscillatory root
+            for (const auto& br : r.modes)
+                for (const auto& p : br.points)
+                    if (p.oscillatory) damped = std::max(damped, std::abs(p.sigma) / p.omega);
+            if (meth == whirl::flutter::Method::GMethod) EXPECT_GT(damped, 5.0) << "the range reaches the heavily damped roots";
+            ASSERT_FALSE(r.flutter_points.empty());
+            vf.push_back(r.flutter_points.front().V);
+        }
+        EXPECT_NEAR(vf[0], vf[1], 1e-6 * vf[0]) << "g-method and p-k flutter points";
+    }
     for (double rho : {1.225, 1.02}) {
         whirl::flutter::ModalModel dlm = structure(bm), strip = structure(bm);
         dlm.aero = whirl::flutter::tabulatedAero(ks, Q, b, rho, "Goland DLM Q(k)");

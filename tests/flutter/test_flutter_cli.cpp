@@ -1,8 +1,11 @@
 // `whirl hr`, `whirl flutter`, `whirl map` end to end (the real binary) against the library.
-// References: issue 5 (CLI and outputs); the library results of whirl_flutter with the Houbolt-Reed
-// parameters of the propeller file built here independently of the app (41 equally spaced stations from
-// root to tip, chord interpolated linearly, polar inertia of the blades + hub from sim::
-// propellerMassProperties); SPEC §4 for models/2dof.yaml.
+// References: issue 5 (CLI and outputs); SPEC §4 for models/2dof.yaml.
+// The suite FlutterCliPlumbing compares the command line with the library path on the same inputs: it rebuilds
+// the Houbolt-Reed parameters of the propeller file as the app does (41 equally spaced stations from root to tip,
+// chord interpolated linearly, polar inertia of the blades + hub from sim::propellerMassProperties), so it checks
+// plumbing (parsing, options, outputs), not physics: the physics of these numbers stand on the independent
+// references of test_hr_exact.cpp, test_gyro_2dof.cpp and test_solver_trust.cpp. The physics checks here
+// (backward whirl of the 2-DOF flutter mode, the DMIG round trip) do not depend on that copy.
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
@@ -71,7 +74,7 @@ HouboltReedParams hrParams(const std::string& file) {
 }
 }  // namespace
 
-TEST(FlutterCli, TwoDofFlutterSpeedEqualsTheLibrary) {
+TEST(FlutterCliPlumbing, TwoDofFlutterSpeedEqualsTheLibraryPath) {
     const fs::path d = tmpDir("flutter");
     for (const char* method : {"g", "pk"}) {
         const RunResult r = runWhirl(fmt::format("flutter {}/models/2dof.yaml --method {} --json --out {}", kSource, method, (d / "out").string()), d);
@@ -106,14 +109,14 @@ TEST(FlutterCli, TwoDofFlutterSpeedEqualsTheLibrary) {
     }
     // CSV with a units row, HDF5 table
     const std::string csv = slurp(d / "out" / "vgf_mode_01.csv");
-    EXPECT_NE(csv.find("V,g,f,sigma,omega,k,oscillatory,converged\nm/s,-,Hz,1/s,rad/s,-,-,-\n"), std::string::npos) << csv.substr(0, 600);
+    EXPECT_NE(csv.find("V,g,f,sigma,omega,k,oscillatory,converged,extrapolated\nm/s,-,Hz,1/s,rad/s,-,-,-,-\n"), std::string::npos) << csv.substr(0, 600);
     EXPECT_NE(csv.find("# whirl "), std::string::npos);
     const h5::Dataset V = h5::readDataset((d / "out" / "vgf.h5").string(), "mode_01/V");
     ASSERT_EQ(V.dims[0], 121u);
     EXPECT_NEAR(V.data.back(), 198.8, 1e-9);
 }
 
-TEST(FlutterCli, HrMatricesEqualTheLibrary) {
+TEST(FlutterCliPlumbing, HrMatricesEqualTheLibraryPath) {
     const fs::path d = tmpDir("hr");
     const std::string prop = kSource + "/models/propeller.yaml";
     for (const char* lag : {"", "at_075R", "per_strip", "none"}) {  // "": the default, at_075R
@@ -397,7 +400,7 @@ TEST(FlutterCli, TmExportNastranEqualsTheTmFileAfterTheSameOps) {
     EXPECT_NE(csv.find("dmig_V0142.000.bdf,142,142000,7.5,"), std::string::npos) << csv;
 }
 
-TEST(FlutterCli, HrExportNastranEqualsTheLibraryMatrices) {
+TEST(FlutterCliPlumbing, HrExportNastranEqualsTheLibraryPathMatrices) {
     const fs::path d = tmpDir("nastran_hr");
     fs::remove_all(d / "si");
     fs::remove_all(d / "tmm");
@@ -518,4 +521,90 @@ TEST(FlutterCli, HrDmigAddedToTheStructureGivesWhirlsFlutterSpeed) {
     EXPECT_LT(growth[0], 0.0);
     EXPECT_GT(growth[1], 0.0);
     EXPECT_NEAR(freq[1], fF, 1e-3 * fF);
+}
+
+// The convergence policy (README "Convergence"): a TM from quasi-steady Houbolt-Reed matrices (test_pk_terms.cpp)
+// tabulated to 3 Hz with its end values held beyond, plus I_p,add = 20 kg m^2: the flutter point lies above 4 Hz, on
+// extrapolated TM data. `whirl flutter` writes its outputs, marks the point, and exits 3 unless accepted (option
+// or file key); with the table to 30 Hz the same analysis is clean and exits 0.
+TEST(FlutterCli, CriticalSpeedOnExtrapolatedTmExitsThreeUnlessAccepted) {
+    const fs::path d = tmpDir("policy");
+    HouboltReedParams hp;
+    hp.n_blades = 5;
+    hp.radius = 1.25;
+    hp.omega_rot = 168.3;
+    hp.rho = 1.255;
+    hp.lift_lag = LiftLag::None;
+    for (int i = 0; i < 41; ++i) {
+        hp.r.push_back(0.25 + 1.0 * i / 40.0);
+        hp.chord.push_back(0.22 - 0.10 * i / 40.0);
+    }
+    const HouboltReedPropeller hr(hp);
+    auto tmFile = [&](double f_max, const std::string& name) {
+        tm::TransferMatrixSet t;
+        std::size_t nf = static_cast<std::size_t>(std::lround(f_max / 0.25)) + 1;
+        t.resize(151, nf);
+        for (std::size_t iv = 0; iv < 151; ++iv) t.V[iv] = 2.0 * iv;
+        for (std::size_t jf = 0; jf < nf; ++jf) t.freq[jf] = 0.25 * jf;
+        for (std::size_t iv = 0; iv < 151; ++iv)
+            for (std::size_t jf = 0; jf < nf; ++jf) {
+                const Mat6c H = hr.H(t.V[iv], 2.0 * kPi * t.freq[jf]);
+                for (int i = 0; i < 6; ++i)
+                    for (int j = 0; j < 6; ++j) t.at(iv, jf, i, j) = H(i, j);
+            }
+        t.omega = 168.3;
+        t.rho = 1.255;
+        t.mass_removed = true;
+        t.gyroscopic_included = false;
+        const std::string p = (d / name).string();
+        tm::writeTmFile(p, t);
+        return p;
+    };
+    auto model = [&](const std::string& tm, const std::string& name, const std::string& extra) {
+        const fs::path p = d / name;
+        std::ofstream(p) << "kind: modal\nname: policy\nstructure:\n  n_modes: 2\n  mode_names: \"theta, psi\"\n"
+                            "  mass: [[34.82, 0], [0, 34.82]]\n  stiffness: [[1.37e5, 0], [0, 1.66e5]]\n"
+                            "propellers:\n  - name: tm\n    model: tm\n    tm_file: "
+                         << tm << "\n    frequency_extrapolation: true\n    added_polar_inertia: 20\n"
+                         << "    hub_modes:\n      - [0, 0]\n      - [0, 0.85]\n      - [-0.85, 0]\n      - [0, 0]\n      - [1, 0]\n"
+                            "      - [0, 1]\nflutter:\n  rho: 1.255\n  v_min: 20\n  v_max: 280\n  n_speeds: 53\n"
+                         << extra;
+        return p.string();
+    };
+    const std::string shortTm = tmFile(3.0, "short.h5"), fullTm = tmFile(30.0, "full.h5");
+    {
+        const RunResult r = runWhirl(fmt::format("flutter {} --json --out {}", model(shortTm, "short.yaml", ""), (d / "o1").string()), d);
+        ASSERT_EQ(r.code, 3) << r.err;
+        const json j = json::parse(r.out);
+        ASSERT_FALSE(j["flutter_points"].empty());
+        const auto& fp = j["flutter_points"][0];
+        EXPECT_GT(fp["f_hz"].get<double>(), 3.0);
+        EXPECT_TRUE(fp["extrapolated"].get<bool>());
+        EXPECT_FALSE(fp["clean"].get<bool>());
+        EXPECT_FALSE(j["convergence"]["critical_ok"].get<bool>());
+        EXPECT_NE(j["convergence"]["issues"][0].get<std::string>().find("extrapolated"), std::string::npos);
+        EXPECT_NEAR(j["convergence"]["v_critical_m_s"].get<double>(), fp["v_m_s"].get<double>(), 1e-12);
+        EXPECT_TRUE(fs::exists(d / "o1" / "flutter.json")) << "the outputs are written before the exit code";
+        EXPECT_NE(r.err.find("exit code 3"), std::string::npos) << r.err;
+        EXPECT_NE(slurp(d / "o1" / "vgf_mode_01.csv").find(",extrapolated\n"), std::string::npos);
+    }
+    {
+        const RunResult r = runWhirl(fmt::format("flutter {} --accept-unconverged --out {}", model(shortTm, "short.yaml", ""),
+                                                 (d / "o2").string()),
+                                     d);
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(r.out.find("[extrapolated TM data: not a clean point]"), std::string::npos) << r.out;
+        const RunResult k = runWhirl(fmt::format("flutter {} --out {}", model(shortTm, "key.yaml", "  accept_unconverged: true\n"),
+                                                 (d / "o3").string()),
+                                     d);
+        EXPECT_EQ(k.code, 0) << k.err;
+    }
+    {
+        const RunResult r = runWhirl(fmt::format("flutter {} --json --out {}", model(fullTm, "full.yaml", ""), (d / "o4").string()), d);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const json j = json::parse(r.out);
+        EXPECT_TRUE(j["convergence"]["critical_ok"].get<bool>());
+        EXPECT_TRUE(j["flutter_points"][0]["clean"].get<bool>());
+        EXPECT_FALSE(j["flutter_points"][0]["extrapolated"].get<bool>());
+    }
 }

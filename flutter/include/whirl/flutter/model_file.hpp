@@ -81,6 +81,7 @@ struct ModalModelFile {
     double rho = 1.225;
     std::vector<double> speeds;  // from flutter.v_min / v_max / n_speeds
     Method method = Method::GMethod;
+    bool accept_unconverged = false;  // flutter.accept_unconverged: exit 0 although the critical speed is not trustworthy
     int line_speeds = 0;  // line of the flutter section (for errors about speeds)
 };
 

@@ -19,6 +19,7 @@
 #include "whirl/flutter/model.hpp"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -105,6 +106,20 @@ struct FlutterResult {
     // every root at every speed converged and every flutter point was refined
     bool converged() const;
 };
+
+// The convergence policy of a flutter result: the analysis' critical speed (its lowest onset, flutter or
+// divergence) is trustworthy when everything that could hide or move it converged: every root of every branch
+// at speeds up to it (the whole range when there is no onset), every flutter point up to it, and the onset
+// itself located (converged) and on the propellers' own data (not extrapolated). An onset at or below the first
+// speed is a definite finding (the range starts too high), not a convergence failure. Unconverged roots or
+// points above the critical speed cannot change it: they are counted as `beyond_critical` and reported.
+struct ConvergenceVerdict {
+    bool critical_ok = true;
+    double v_critical = std::numeric_limits<double>::quiet_NaN();  // [m/s]; NaN: no onset in the range
+    std::vector<std::string> issues;  // what makes the critical speed untrustworthy (mode, V, what)
+    int beyond_critical = 0;          // unconverged roots and flutter points above the critical speed
+};
+ConvergenceVerdict assessConvergence(const FlutterResult& r);
 
 // Solves the flutter equation over `speeds` (m/s, increasing, >= 0; V > 0 when the model has airframe
 // aerodynamics). Throws whirl::Error on invalid input (model validated first).
