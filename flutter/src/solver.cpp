@@ -426,6 +426,58 @@ double trackScore(cdouble sPred, const VecXc& qPrev, cdouble s, const VecXc& q) 
     return mac(qPrev, q) - std::min(1.0, std::abs(s - sPred) / scale);
 }
 
+// The real eigenvalues of the static stiffness T(0) at one speed: the sign of det T(0) as the product of the signs
+// of those outside the zero band (complex pairs have a positive product), the number of negative ones, the real
+// eigenvalue of smallest |lambda| (signed: its sign change is the direction of a divergence crossing) and its
+// null vector. Divergence is a static phenomenon: the mass matrix takes no part.
+struct StaticInertia {
+    int sign = 1;
+    int n_neg = 0;
+    double min_abs = std::numeric_limits<double>::infinity();
+    double nearest = 0.0;  // the real eigenvalue of smallest |lambda|
+    VecXc null;
+    bool held = false;
+};
+
+class StaticStiffness {
+public:
+    explicit StaticStiffness(const ModalModel& m) : m_(m) {
+        // eigenvalues within 1e-9 of the structure's largest stiffness eigenvalue are zero (rigid-body modes
+        // without aerodynamic stiffness): they count for neither sign
+        const Eigen::SelfAdjointEigenSolver<MatXd> es(0.5 * (m.K + m.K.transpose()), Eigen::EigenvaluesOnly);
+        band_ = 1e-9 * (es.eigenvalues().size() ? es.eigenvalues().cwiseAbs().maxCoeff() : 0.0);
+    }
+    StaticInertia at(double V) const {
+        StaticInertia r;
+        const SpeedSystem sys(m_, V, Method::GMethod);
+        const MatXd S = sys.staticStiffness(r.held);
+        if (!S.allFinite()) throw Error(fmt::format("flutter: the static stiffness at V = {:.6g} m/s is not finite", V));
+        const Eigen::EigenSolver<MatXd> es(S, true);
+        if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed on the static stiffness at V = {} m/s", V));
+        for (Eigen::Index i = 0; i < S.rows(); ++i) {
+            const cdouble lam = es.eigenvalues()(i);
+            if (lam.imag() != 0.0) continue;  // a complex pair (EigenSolver returns real eigenvalues with Im exactly 0)
+            const double a = std::abs(lam.real());
+            if (a < r.min_abs) {
+                r.min_abs = a;
+                r.nearest = lam.real();
+                r.null = es.eigenvectors().col(i);
+            }
+            if (a <= band_) continue;
+            if (lam.real() < 0.0) {
+                r.sign = -r.sign;
+                ++r.n_neg;
+            }
+        }
+        if (!std::isfinite(r.min_abs)) r.min_abs = 0.0;  // no real eigenvalue at all (n even, all complex)
+        return r;
+    }
+
+private:
+    const ModalModel& m_;
+    double band_ = 0.0;
+};
+
 class Tracker {
 public:
     Tracker(const ModalModel& m, const SolverOptions& o, FlutterResult& res) : m_(m), o_(o), res_(res) {}
@@ -534,7 +586,8 @@ private:
     // A mode that has become non-oscillatory has two real roots; the tracker must hold the unstable one.
     // The real roots of either method are the real eigenvalues of the frozen problem at omega = 0: any such
     // root with sigma above the neutral band that no branch holds replaces the stable real root of the branch
-    // whose shape it matches best (MAC >= 0.5), so no divergence is missed.
+    // whose shape it matches best (MAC >= 0.5). (The divergence points themselves come from the static
+    // stiffness, findDivergencePoints, which does not depend on the tracking.)
     void takeUnstableRealRoots(const SpeedSystem& sys, std::vector<Root>& roots) const {
         const std::size_t n = roots.size();
         std::vector<std::size_t> real;
@@ -697,79 +750,36 @@ std::vector<FlutterPoint> findFlutterPoints(const FlutterResult& r, const Solver
 }
 
 namespace {
-// The real eigenvalues of M^-1 T(0) at one speed (via the Cholesky factor of M, L^-1 T(0) L^-T): the sign of
-// det T(0) as the product of the signs of those outside the zero band (complex pairs have a positive product),
-// the number of negative ones, the smallest |lambda| of all real ones and its modal vector.
-struct StaticInertia {
-    int sign = 1;
-    int n_neg = 0;
-    double min_abs = std::numeric_limits<double>::infinity();
-    VecXc null;
-    bool held = false;
-};
-
-class StaticStiffness {
-public:
-    explicit StaticStiffness(const ModalModel& m) : m_(m) {
-        const int n = m.size();
-        const Eigen::LLT<MatXd> llt(m.M);  // M is positive definite (ModalModel::validate)
-        Linv_ = llt.matrixL().solve(MatXd::Identity(n, n));
-        const MatXd Ks = Linv_ * (0.5 * (m.K + m.K.transpose())) * Linv_.transpose();
-        const Eigen::SelfAdjointEigenSolver<MatXd> es(Ks, Eigen::EigenvaluesOnly);
-        band_ = 1e-9 * (es.eigenvalues().size() ? es.eigenvalues().cwiseAbs().maxCoeff() : 0.0);
-    }
-    StaticInertia at(double V) const {
-        StaticInertia r;
-        const SpeedSystem sys(m_, V, Method::GMethod);
-        const MatXd S = Linv_ * sys.staticStiffness(r.held) * Linv_.transpose();
-        if (!S.allFinite()) throw Error(fmt::format("flutter: the static stiffness at V = {:.6g} m/s is not finite", V));
-        const Eigen::EigenSolver<MatXd> es(S, true);
-        if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed on the static stiffness at V = {} m/s", V));
-        for (Eigen::Index i = 0; i < S.rows(); ++i) {
-            const cdouble lam = es.eigenvalues()(i);
-            if (lam.imag() != 0.0) continue;  // a complex pair (EigenSolver returns real eigenvalues with Im exactly 0)
-            const double a = std::abs(lam.real());
-            if (a < r.min_abs) {
-                r.min_abs = a;
-                r.null = Linv_.transpose().cast<cdouble>() * es.eigenvectors().col(i);
-            }
-            if (a <= band_) continue;
-            if (lam.real() < 0.0) {
-                r.sign = -r.sign;
-                ++r.n_neg;
-            }
-        }
-        if (!std::isfinite(r.min_abs)) r.min_abs = 0.0;  // no real eigenvalue at all (n even, all complex)
-        return r;
-    }
-
-private:
-    const ModalModel& m_;
-    MatXd Linv_;
-    double band_ = 0.0;
-};
-
-// the branch whose shape at speed index i best matches the vector (MAC)
-int bestBranch(const FlutterResult& r, std::size_t i, const VecXc& v) {
-    int best = 0;
+// The branch of a divergence whose unstable side is speed index iu and stable side is (the other bracketing
+// speed): the branch holding a non-oscillatory unstable root at iu (several: the best MAC with the null vector v),
+// else the branch whose root passes nearest to s = 0 at the bracketing speeds (the root that goes through zero; the
+// tracker may hold its stable real partner). MAC alone would compare modal coordinates of different units.
+int divergenceBranch(const FlutterResult& r, std::size_t iu, std::size_t is, const VecXc& v) {
+    int best = -1;
     double bm = -1.0;
     for (const auto& b : r.modes) {
-        if (i >= b.points.size()) continue;
-        const double m = mac(b.points[i].shape, v);
+        const RootPoint& p = b.points[iu];
+        if (p.oscillatory || !(p.sigma > 0.0)) continue;
+        const double m = mac(p.shape, v);
         if (m > bm) bm = m, best = b.index;
     }
-    return best;
+    if (best >= 0) return best;
+    double dmin = std::numeric_limits<double>::infinity();
+    for (const auto& b : r.modes) {
+        const double d = std::min(std::abs(cdouble(b.points[iu].sigma, b.points[iu].omega)),
+                                  std::abs(cdouble(b.points[is].sigma, b.points[is].omega)));
+        if (d < dmin) dmin = d, best = b.index;
+    }
+    return std::max(best, 0);
 }
 }  // namespace
 
-std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt) {
+namespace {
+std::vector<FlutterPoint> divergencePoints(const StaticStiffness& st, const std::vector<StaticInertia>& in, const FlutterResult& r,
+                                           const SolverOptions& opt) {
     std::vector<FlutterPoint> pts;
     const std::vector<double>& V = r.speeds;
     if (V.empty() || r.modes.empty()) return pts;
-    const StaticStiffness st(model);
-    std::vector<StaticInertia> in;
-    in.reserve(V.size());
-    for (double v : V) in.push_back(st.at(v));
     if (in.front().n_neg > 0) {
         FlutterPoint fp;
         fp.V = V.front();
@@ -777,7 +787,7 @@ std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const Fl
         fp.below_range = true;
         fp.divergence = true;
         fp.extrapolated = in.front().held;
-        fp.mode = bestBranch(r, 0, in.front().null);
+        fp.mode = divergenceBranch(r, 0, 0, in.front().null);
         fp.shape = normalised(in.front().null);
         pts.push_back(fp);
     }
@@ -794,17 +804,30 @@ std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const Fl
         const RootResult rr = findRoot(fun, Va, Vb, in[i].sign * in[i].min_abs, in[i + 1].sign * in[i + 1].min_abs, ro);
         FlutterPoint fp;
         fp.divergence = true;
-        fp.onset = in[i + 1].n_neg > in[i].n_neg;
+        // onset: the eigenvalue through zero goes from positive to negative (a stiffness lost); when the nearest
+        // eigenvalues of the two ends are not one crossing pair, the count of negative ones decides
+        fp.onset = in[i].nearest > 0.0 && in[i + 1].nearest < 0.0   ? true
+                   : in[i].nearest < 0.0 && in[i + 1].nearest > 0.0 ? false
+                                                                      : in[i + 1].n_neg > in[i].n_neg;
         fp.interval = static_cast<int>(i);
         fp.converged = rr.converged;
         fp.V = rr.converged ? rr.x : 0.5 * (Va + Vb);
         const StaticInertia at = st.at(fp.V);
         fp.extrapolated = at.held;
         fp.shape = normalised(at.null);
-        fp.mode = bestBranch(r, fp.onset ? i + 1 : i, at.null);
+        fp.mode = fp.onset ? divergenceBranch(r, i + 1, i, at.null) : divergenceBranch(r, i, i + 1, at.null);
         pts.push_back(fp);
     }
     return pts;
+}
+}  // namespace
+
+std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt) {
+    const StaticStiffness st(model);
+    std::vector<StaticInertia> in;
+    in.reserve(r.speeds.size());
+    for (double v : r.speeds) in.push_back(st.at(v));
+    return divergencePoints(st, in, r, opt);
 }
 
 namespace {
@@ -812,7 +835,8 @@ namespace {
 // (the tracker sees a divergence only when it holds the real unstable root; the static stiffness never misses
 // one). A branch unstable at the first speed keeps its tracked below_range point.
 template <class Warn>
-void mergeDivergence(const ModalModel& model, FlutterResult& res, const SolverOptions& opt, Warn&& warn) {
+void mergeDivergence(const StaticStiffness& st, const std::vector<StaticInertia>& in, FlutterResult& res, const SolverOptions& opt,
+                     Warn&& warn) {
     std::vector<FlutterPoint> kept;
     bool belowDivergence = false;
     for (const auto& fp : res.flutter_points) {
@@ -820,7 +844,7 @@ void mergeDivergence(const ModalModel& model, FlutterResult& res, const SolverOp
         belowDivergence = belowDivergence || (fp.divergence && fp.below_range);
         kept.push_back(fp);
     }
-    for (const auto& fp : findDivergencePoints(model, res, opt)) {
+    for (const auto& fp : divergencePoints(st, in, res, opt)) {
         if (fp.below_range) {
             if (belowDivergence) continue;
             warn(fmt::format("flutter ({}): the static stiffness K - A(V, 0) has a negative eigenvalue already at the first "
@@ -872,6 +896,11 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
     res.modes.resize(n);
     for (int j = 0; j < n; ++j) res.modes[j].index = j;
 
+    // the static stiffness at every speed (divergence points)
+    const StaticStiffness statics(model);
+    std::vector<StaticInertia> inertia;
+    inertia.reserve(speeds.size());
+    for (double v : speeds) inertia.push_back(statics.at(v));
     std::vector<Root> cur = tr.start(speeds.front());
     std::vector<std::vector<Root>> states;  // per speed, for the crossing refinement
     states.reserve(speeds.size());
@@ -954,7 +983,7 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
         if (rm.converged) fp.shape = normalised(rm.q);
         fp.extrapolated = SpeedSystem(model, rr.x, opt.method).extrapolated(std::max(fp.omega, 0.0));
     }
-    if (opt.find_flutter_points) mergeDivergence(model, res, opt, [&](std::string m) { tr.warnMessage(std::move(m)); });
+    if (opt.find_flutter_points) mergeDivergence(statics, inertia, res, opt, [&](std::string m) { tr.warnMessage(std::move(m)); });
     std::sort(res.flutter_points.begin(), res.flutter_points.end(),
               [](const FlutterPoint& x, const FlutterPoint& y) { return x.V < y.V; });
     return res;

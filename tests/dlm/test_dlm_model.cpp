@@ -519,3 +519,59 @@ TEST(DlmModelFile, GenericTwinExportTakesDlm) {
     EXPECT_LT(m.dlm->Q.front().imag().cwiseAbs().maxCoeff(), 1e-12 * m.dlm->Q.front().real().cwiseAbs().maxCoeff());
     EXPECT_GT(m.dlm->Q.front().real().cwiseAbs().maxCoeff(), 0.0);
 }
+
+// Static divergence of models/dlm-wing.yaml with its centre of gravity moved ahead of the elastic axis (no
+// flutter then): both methods report one divergence onset where det(K - q_inf Q(0)) = 0, Q(0) the steady
+// vortex-lattice forces that `whirl aero` writes (qhh.csv). The reference is this test's own bisection on that
+// 2 x 2 determinant (an independent method: the solver scans the signs of the static stiffness' eigenvalues).
+TEST(DlmModelFile, DivergenceOfTheDlmWingEqualsTheSteadyAerodynamicStiffness) {
+    TempDir tmp;
+    std::string text = readFile(fs::path(WHIRL_SOURCE_DIR) / "models" / "dlm-wing.yaml");
+    const std::string mass = "mass: [[180.0, -18.0], [-18.0, 13.05]]";
+    ASSERT_NE(text.find(mass), std::string::npos);
+    text.replace(text.find(mass), mass.size(), "mass: [[180.0, 18.0], [18.0, 13.05]]");  // CG 10 % chord ahead of the axis
+    const fs::path model = tmp.path() / "wing.yaml";
+    whirl::clitest::writeFile(model, text);
+    const auto a = runWhirl({"aero", model.string(), "--out", (tmp.path() / "aero").string()}, tmp.path());
+    ASSERT_EQ(a.code, 0) << a;
+    Eigen::Matrix2d Q0 = Eigen::Matrix2d::Zero();
+    std::istringstream csv(readFile(tmp.path() / "aero" / "qhh.csv"));
+    for (std::string line; std::getline(csv, line);) {
+        double k, re, im;
+        int i, j;
+        if (std::sscanf(line.c_str(), "%lf,%d,%d,%lf,%lf", &k, &i, &j, &re, &im) == 5 && k == 0.0) Q0(i - 1, j - 1) = re;
+    }
+    ASSERT_GT(Q0(1, 1), 0.0) << "pitch-up moment per unit pitch: elastic axis behind the aerodynamic centre";
+    Eigen::Matrix2d K;
+    K << 25920.0, 0.0, 0.0, 11745.0;
+    const double rho = 1.255;  // the file's flutter.rho (default)
+    auto det = [&](double V) { return (K - 0.5 * rho * V * V * Q0).determinant(); };
+    double lo = 10.0, hi = 150.0;
+    ASSERT_GT(det(lo), 0.0);
+    ASSERT_LT(det(hi), 0.0);
+    for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) (det(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double Vd = 0.5 * (lo + hi);
+    for (const char* method : {"g", "pk"}) {
+        const auto r = runWhirl({"flutter", model.string(), "--method", method, "--json", "--out", (tmp.path() / method).string()},
+                                tmp.path());
+        ASSERT_EQ(r.code, 0) << r;
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        int nd = 0;
+        for (const auto& fp : j["flutter_points"]) {
+            if (!fp["divergence"].get<bool>()) continue;
+            ++nd;
+            std::printf("[dlm-wing, CG ahead, %s] V_D = %.6f m/s (det(K - q Q(0)) = 0 at %.6f m/s)\n", method,
+                        fp["v_m_s"].get<double>(), Vd);
+            EXPECT_NEAR(fp["v_m_s"].get<double>(), Vd, 1e-6 * Vd) << method;
+            EXPECT_TRUE(fp["onset"].get<bool>());
+            EXPECT_TRUE(fp["clean"].get<bool>());
+            // the branch whose frequency falls towards 0 at V_D (the lower one of the coupled heave-pitch pair)
+            const int mode = fp["mode"].get<int>() - 1;
+            std::size_t i = 0;
+            while (j["speeds_m_s"][i + 1].get<double>() < Vd) ++i;
+            for (const auto& m : j["modes"])
+                EXPECT_LE(j["modes"][mode]["f_hz"][i].get<double>(), m["f_hz"][i].get<double>()) << method;
+        }
+        EXPECT_EQ(nd, 1) << method << ": " << j["flutter_points"].dump();
+    }
+}

@@ -126,13 +126,14 @@ ConvergenceVerdict assessConvergence(const FlutterResult& r);
 FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& speeds, const SolverOptions& opt = {});
 
 // Static divergence of the flutter equation, independent of the root tracking: the speeds where the real
-// static stiffness T(0) = K - A(V, 0) becomes singular, i.e. where a real eigenvalue lambda of M^-1 T(0) changes
-// sign (the sign of det T(0), taken as the product of the signs of the real eigenvalues, so it neither over-
-// nor underflows for tens of modes; eigenvalues within 1e-9 of the largest structural one are zero, i.e.
-// rigid-body modes without aerodynamic stiffness, and count for neither sign). Each sign change between two
-// speeds is located by TOMS 748 on sign(det) min|lambda| and assigned to the branch whose shape at the
-// unstable-side speed best matches the null vector (MAC); onset when the number of negative eigenvalues grows.
-// A static stiffness already singular-unstable at the first speed (negative eigenvalues) is a below_range point.
+// static stiffness T(0) = K - A(V, 0) becomes singular, i.e. where a real eigenvalue lambda of T(0) changes sign
+// (the sign of det T(0), taken as the product of the signs of the real eigenvalues, so it neither over- nor
+// underflows for tens of modes; eigenvalues within 1e-9 of the largest structural one are zero, i.e. rigid-body
+// modes without aerodynamic stiffness, and count for neither sign; the mass takes no part). Each sign change between two
+// speeds is located by TOMS 748 on sign(det) min|lambda| and assigned to the branch that holds a non-oscillatory
+// unstable root on the unstable side (several: the best MAC with the null vector), else to the branch whose root
+// passes nearest to s = 0 there; onset when the eigenvalue through zero goes from positive to negative. A static
+// stiffness with a negative eigenvalue already at the first speed is a below_range point.
 std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt = {});
 
 // Changes of stability on tracked branches (g for oscillatory roots, sigma otherwise; values within the
