@@ -24,6 +24,8 @@ using detail::quoted;
 const std::vector<std::string> kGridFields = {"ID", "CP", "X1", "X2", "X3", "CD", "PS", "SEID"};
 const std::vector<std::string> kCord2Fields = {"CID", "RID", "A1", "A2", "A3", "B1", "B2", "B3", "C1", "C2", "C3"};
 const std::vector<std::string> kCord1Fields = {"CIDA", "G1A", "G2A", "G3A", "CIDB", "G1B", "G2B", "G3B"};
+// GRDSET: fields 3, 7, 8 and 9 are the defaults of the same fields of GRID; fields 2, 4, 5 and 6 are blank
+const std::vector<std::string> kGrdsetFields = {"", "CP", "", "", "", "CD", "PS", "SEID"};
 
 // Reads typed fields of one card and names them in errors: "GRID 1001 field 4 (X1)".
 class CardFields : public detail::CardFieldReader {
@@ -33,6 +35,9 @@ public:
     // names the card by its ID in later errors, and rejects fields past the card's last one
     void setId(long long id) {
         id_ = id;
+        rejectExtraFields();
+    }
+    void rejectExtraFields() const {
         for (std::size_t i = names_.size(); i < card_.fields.size(); ++i)
             if (!card_.fields[i].text.empty())
                 fail(i, fmt::format("{} takes {} data fields; this one is extra", card_.name, names_.size()),
@@ -46,7 +51,7 @@ public:
             k += fmt::format(" field {}", i + 2);
         else
             k += fmt::format(" continuation {} field {}", i / 8, i % 8 + 2);
-        if (i < names_.size()) k += " (" + names_[i] + ")";
+        if (i < names_.size() && !names_[i].empty()) k += " (" + names_[i] + ")";
         return k;
     }
 
@@ -77,8 +82,12 @@ CoordType typeOf(char c) {
 class BulkResolver {
 public:
     BulkData run(const std::vector<BulkCard>& cards) {
+        for (const BulkCard& card : cards)  // the GRID defaults first: bulk data is not ordered
+            if (card.name == "GRDSET") grdset(card);
         for (const BulkCard& card : cards) {
-            if (card.name == "GRID")
+            if (card.name == "GRDSET")
+                continue;
+            else if (card.name == "GRID")
                 grid(card);
             else if (card.name.size() == 6 && card.name.compare(0, 4, "CORD") == 0 &&
                      (card.name[4] == '1' || card.name[4] == '2') &&
@@ -95,11 +104,59 @@ public:
     }
 
 private:
+    // where a grid's CP or CD comes from, for errors: its own field, or the GRDSET default of a blank one
+    struct FieldRef {
+        std::string key, file;
+        int line = 0;
+    };
+    // GRDSET (QRG): fields 3, 7, 8, 9 are taken by every GRID whose same field is blank
+    struct GridDefaults {
+        int cp = 0, cd = 0, seid = 0;
+        std::string ps;
+        FieldRef cpRef, cdRef, card;
+    };
+
     BulkData out_;
     std::map<int, CordDef> defs_;
-    std::map<int, std::string> gridCpKey_, gridCdKey_;
+    std::optional<GridDefaults> grdset_;
+    std::map<int, FieldRef> gridCpRef_, gridCdRef_;
     std::set<int> gridsResolved_;
     std::vector<int> visiting_;  // systems being resolved, for cycle messages
+
+    // PS field (digits 1-6); "0" (no constraints: overrides a GRDSET default) gives ""
+    static std::string psField(const CardFields& f, std::size_t i) {
+        const std::string& ps = f.text(i);
+        if (ps == "0") return "";
+        long long dummy = 0;
+        if (!detail::parseInt(ps, dummy) || ps.find_first_not_of("123456") != std::string::npos)
+            f.fail(i, "permanent constraints must be digits 1-6 (or 0 for none)", quoted(ps));
+        return ps;
+    }
+
+    static int cdField(const CardFields& f, std::size_t i, int ifBlank) {
+        if (!f.blank(i) && f.text(i) == "-1") f.fail(i, "fluid grids (CD = -1) are not read");
+        return static_cast<int>(f.integer(i, ifBlank, 0));
+    }
+
+    void grdset(const BulkCard& card) {
+        CardFields f(card, kGrdsetFields);
+        f.rejectExtraFields();
+        if (grdset_)
+            throw InputError(card.file, card.line, "GRDSET",
+                             fmt::format("only one GRDSET entry may appear in the bulk data (first at {}:{})",
+                                         grdset_->card.file, grdset_->card.line));
+        for (std::size_t i : {0, 2, 3, 4})
+            if (!f.blank(i)) f.fail(i, "must be blank (GRDSET sets only CP, CD, PS and SEID: fields 3, 7, 8, 9)", quoted(f.text(i)));
+        GridDefaults d;
+        d.cp = static_cast<int>(f.integer(1, 0, 0));
+        d.cd = cdField(f, 5, 0);
+        d.ps = f.blank(6) ? std::string() : psField(f, 6);
+        d.seid = static_cast<int>(f.integer(7, 0, 0));
+        d.cpRef = {f.key(1), card.file, f.line(1)};
+        d.cdRef = {f.key(5), card.file, f.line(5)};
+        d.card = {"GRDSET", card.file, card.line};
+        grdset_ = d;
+    }
 
     void grid(const BulkCard& card) {
         CardFields f(card, kGridFields);
@@ -107,24 +164,24 @@ private:
         f.setId(id);
         Grid g;
         g.id = static_cast<int>(id);
-        g.cp = static_cast<int>(f.integer(1, 0, 0));
         g.x_cp = {f.real(2, 0.0), f.real(3, 0.0), f.real(4, 0.0)};
-        if (!f.blank(5) && f.text(5) == "-1") f.fail(5, "fluid grids (CD = -1) are not read");
-        g.cd = static_cast<int>(f.integer(5, 0, 0));
-        if (!f.blank(6)) {
-            const std::string& ps = f.text(6);
-            long long dummy = 0;
-            if (!detail::parseInt(ps, dummy) || ps.find_first_not_of("123456") != std::string::npos)
-                f.fail(6, "permanent constraints must be digits 1-6", quoted(ps));
-        }
-        f.integer(7, 0, 0);
         g.file = card.file;
         g.line = card.line;
+        // a blank CP, CD, PS or SEID takes the GRDSET default (an explicit 0 overrides it)
+        const GridDefaults none;
+        const GridDefaults& def = grdset_ ? *grdset_ : none;
+        const std::string ofGrid = fmt::format(", the default of the blank field of GRID {}", g.id);
+        g.cp = static_cast<int>(f.integer(1, def.cp, 0));
+        g.cd = cdField(f, 5, def.cd);
+        g.ps = f.blank(6) ? def.ps : psField(f, 6);
+        g.seid = static_cast<int>(f.integer(7, def.seid, 0));
         auto it = out_.grids.find(g.id);
         if (it != out_.grids.end())
             f.fail(0, fmt::format("grid ID appears twice (first at {}:{})", it->second.file, it->second.line));
-        gridCpKey_[g.id] = f.key(1);
-        gridCdKey_[g.id] = f.key(5);
+        gridCpRef_[g.id] = f.blank(1) && grdset_ ? FieldRef{def.cpRef.key + ofGrid, def.cpRef.file, def.cpRef.line}
+                                                 : FieldRef{f.key(1), card.file, card.line};
+        gridCdRef_[g.id] = f.blank(5) && grdset_ ? FieldRef{def.cdRef.key + ofGrid, def.cdRef.file, def.cdRef.line}
+                                                 : FieldRef{f.key(5), card.file, card.line};
         out_.grids.emplace(g.id, g);
     }
 
@@ -145,6 +202,11 @@ private:
         d.card = card.name;
         d.file = card.file;
         d.line = card.line;
+        // QRG: the continuation is required; without it the reader would take blank points (C = 0, 0, 0)
+        if (f.size() < kCord2Fields.size())
+            f.fail(f.size(), fmt::format("{} needs points A, B and C (fields A1 to C3): the card ends before this field "
+                                         "(its continuation line is missing)",
+                                         card.name));
         d.rid = static_cast<int>(f.integer(1, 0, 0));
         d.ridLine = f.line(1);
         d.refKey = f.key(1);
@@ -236,9 +298,10 @@ private:
 
     void resolveGrid(Grid& g) {
         if (gridsResolved_.count(g.id)) return;
-        const CoordSystem& cp = coord(g.cp, gridCpKey_[g.id], g.file, g.line);
+        const FieldRef &cpRef = gridCpRef_.at(g.id), &cdRef = gridCdRef_.at(g.id);
+        const CoordSystem& cp = coord(g.cp, cpRef.key, cpRef.file, cpRef.line);
         g.x_basic = cp.origin_basic + cp.R_basic_local * detail::toCartesian(cp.type, g.x_cp);
-        const CoordSystem& cd = coord(g.cd, gridCdKey_[g.id], g.file, g.line);
+        const CoordSystem& cd = coord(g.cd, cdRef.key, cdRef.file, cdRef.line);
         const Eigen::Vector3d x_cd = cd.R_basic_local.transpose() * (g.x_basic - cd.origin_basic);
         g.R_basic_cd = cd.R_basic_local * detail::componentAxes(cd.type, x_cd);
         gridsResolved_.insert(g.id);
@@ -270,8 +333,13 @@ std::string formatBdf(const BulkData& data, BdfFieldWidth width) {
                 w.real(b[2]), w.real(c[0]), w.real(c[1]), w.real(c[2])});
     }
     for (const auto& [id, g] : data.grids) {
-        w.card("GRID", {std::to_string(id), g.cp ? std::to_string(g.cp) : "", w.real(g.x_cp[0]), w.real(g.x_cp[1]),
-                        w.real(g.x_cp[2]), g.cd ? std::to_string(g.cd) : ""});
+        std::vector<std::string> fields = {std::to_string(id), g.cp ? std::to_string(g.cp) : "", w.real(g.x_cp[0]),
+                                           w.real(g.x_cp[1]), w.real(g.x_cp[2]), g.cd ? std::to_string(g.cd) : ""};
+        if (!g.ps.empty() || g.seid) {
+            fields.push_back(g.ps);
+            fields.push_back(g.seid ? std::to_string(g.seid) : "");
+        }
+        w.card("GRID", fields);
     }
     w.text() += "ENDDATA\n";
     return w.text();

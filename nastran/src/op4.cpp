@@ -1,6 +1,7 @@
 // ASCII OUTPUT4 reader and writer; the record layout is described in whirl/nastran/op4.hpp.
 #include "whirl/nastran/op4.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -21,6 +22,7 @@ constexpr long long kBigmatRows = 65536;  // NASTRAN switches to BIGMAT strings 
 struct NumberFormat {
     int perLine = 0;
     int width = 0;
+    std::string text;  // as in the header, for messages: "1P,5E16.9"
 };
 
 class Op4Reader {
@@ -58,12 +60,29 @@ private:
         return lines_[pos_++];
     }
 
+    // an I8 field: Fortran writes it right-aligned, so its last column holds a digit (a shifted record is an
+    // error, not a misread number)
     long long intField(const std::string& line, std::size_t col, const std::string& key, const std::string& what) {
         long long v = 0;
         const std::string_view f = columns(line, col, 8);
         if (!detail::parseInt(f, v))
             fail(key, fmt::format("{} in columns {}-{} must be an integer (I8)", what, col + 1, col + 8), quoted(f));
+        if (f.size() != 8 || f.back() < '0' || f.back() > '9')
+            fail(key,
+                 fmt::format("{} in columns {}-{} must end in column {} (Fortran I8, right-aligned): the record does "
+                             "not fit the OP4 integer format",
+                             what, col + 1, col + 8, col + 8),
+                 quoted(columns(line, col, 16)));
         return v;
+    }
+
+    // nothing but blanks after column `used` of a record (text there means the fields are not where the
+    // format puts them)
+    void requireBlankAfter(const std::string& line, std::size_t used, const std::string& key, const std::string& what) {
+        const std::string_view rest = columns(line, used, std::string::npos);
+        if (!detail::isBlank(rest))
+            fail(key, fmt::format("{} ends at column {}, but the line goes on: the record does not fit its format", what, used),
+                 quoted(line));
     }
 
     static NumberFormat parseFormat(std::string_view text) {
@@ -85,6 +104,7 @@ private:
             return nf;
         nf.perLine = static_cast<int>(n);
         nf.width = static_cast<int>(w);
+        nf.text = std::string(detail::trim(text));
         return nf;
     }
 
@@ -95,6 +115,16 @@ private:
         while (static_cast<long long>(v.size()) < count) {
             const std::string& line = nextLine(key, fmt::format("all {} numbers of the record are read", count));
             const long long onLine = std::min<long long>(nf.perLine, count - static_cast<long long>(v.size()));
+            // the numbers must sit in the header format's fields: Fortran Ew.d fills each field of w characters to
+            // its last column, and writes nothing after the line's last field. Numbers of another width (16-character
+            // fields under a 1P,5E15.8 header) would otherwise be read cut, i.e. scaled by powers of ten.
+            const std::string fits = fmt::format("the numbers do not fit the header's format {} ({} per line, {} characters "
+                                                 "each)",
+                                                 nf.text, nf.perLine, nf.width);
+            const std::size_t end = static_cast<std::size_t>(onLine * nf.width);
+            if (!detail::isBlank(columns(line, end, std::string::npos)))
+                fail(key, fmt::format("the line goes on after the {} number(s) expected in columns 1-{}: {}", onLine, end, fits),
+                     quoted(line));
             for (long long k = 0; k < onLine; ++k) {
                 const std::size_t col = static_cast<std::size_t>(k * nf.width);
                 const std::string_view field = columns(line, col, static_cast<std::size_t>(nf.width));
@@ -102,6 +132,11 @@ private:
                     fail(key, fmt::format("record is truncated: the line holds {} of the {} numbers expected "
                                           "({} per line of {} characters)",
                                           k, onLine, nf.perLine, nf.width));
+                if (field.size() != static_cast<std::size_t>(nf.width) || std::isspace(static_cast<unsigned char>(field.back())))
+                    fail(key,
+                         fmt::format("number {} of the line does not end in column {}: {}", k + 1,
+                                     col + static_cast<std::size_t>(nf.width), fits),
+                         quoted(line));
                 double x = 0.0;
                 const detail::RealParse r = detail::parseReal(field, x);
                 if (r == detail::RealParse::NotFinite)
@@ -160,6 +195,7 @@ private:
             const std::string ckey = fmt::format("{} column {}", key, icol);
             const long long irow = intField(rec, 8, ckey, "column record IROW");
             const long long nw = intField(rec, 16, ckey, "column record NW");
+            requireBlankAfter(rec, 24, ckey, "the column record ICOL IROW NW (3I8)");
             if (nw < 0) fail(ckey, "NW must be >= 0", std::to_string(nw));
             if (icol > ncol) {
                 if (icol != ncol + 1)
@@ -189,6 +225,7 @@ private:
                     if (bigmat) {
                         words = intField(sh, 0, skey, "BIGMAT string header L+1") - 1;
                         row0 = intField(sh, 8, skey, "BIGMAT string header IROW");
+                        requireBlankAfter(sh, 16, skey, "the BIGMAT string header L+1 IROW (2I8)");
                         used = 2 + words;
                     } else {
                         long long is = 0;

@@ -213,3 +213,86 @@ TEST(Bdf, BadInputNamesFileLineFieldAndRule) {
                      "continuation line without a card before it");
     expectInputError([&] { parseBdf("GRID,5,-1,0.,0.,0.\n", f); }, f, 1, "GRID 5 field 3 (CP)", "must be an integer in [0,");
 }
+
+// QRG CORD2R/CORD2C/CORD2S remark: "The continuation entry is required." Without it C1-C3 were read as blank
+// (C = (0, 0, 0)) and the system silently turned about its z axis: now an error naming file, line, card and
+// the first missing field. A continuation that is there but blank still means 0.0 (NASTRAN's blank real).
+TEST(Bdf, Cord2WithoutItsContinuationIsAnError) {
+    const std::string f = "nocont.bdf";
+    // small field: the card ends after B3 (field 9), the error names continuation 1 field 2 (C1) on line 2
+    expectInputError([&] { parseBdf("GRID,1,,0.,0.,0.\nCORD2R  " "       5" "        " "      0." "      0." "      0."
+                                    "      0." "      0." "      1.\n", f); },
+                     f, 2, "CORD2R 5 continuation 1 field 2 (C1)", "continuation line is missing");
+    // free field, cylindrical and spherical
+    expectInputError([&] { parseBdf("CORD2C,6,,0.,0.,0.,0.,0.,1.\n", f); }, f, 1, "CORD2C 6 continuation 1 field 2 (C1)",
+                     "CORD2C needs points A, B and C");
+    expectInputError([&] { parseBdf("$ a comment\nCORD2S,7,0,0.,0.,0.,0.,0.,1.\nGRID,1,,0.,0.,0.\n", f); }, f, 2,
+                     "CORD2S 7 continuation 1 field 2 (C1)", "continuation line is missing");
+    // large field: the second line (A3 .. B3) and the third (C1 .. C3) missing
+    expectInputError([&] { parseBdf("CORD2R*                8               0              0.              0.\n", f); }, f, 1,
+                     "CORD2R 8 field 6 (A3)", "the card ends before this field");
+    expectInputError(
+        [&] {
+            parseBdf("CORD2R*                8               0              0.              0.*\n"
+                     "*                     0.              0.              0.              1.\n",
+                     f);
+        },
+        f, 2, "CORD2R 8 continuation 1 field 2 (C1)", "continuation line is missing");
+    // the continuation given with blank C fields: C = (0, 0, 0), as NASTRAN reads blank reals
+    const BulkData d = parseBdf("CORD2R,9,,1.,0.,0.,1.,0.,1.\n+\nGRID,1,9,1.,0.,0.\n", f);
+    EXPECT_LE((d.grids.at(1).x_basic - Eigen::Vector3d(0, 0, 0)).norm(), 1e-12);  // x_9 = (C - A) / |C - A| = -x
+}
+
+// QRG GRDSET: "The contents for fields 3, 7, 8, or 9 of this entry are assumed for the corresponding fields of
+// any GRID entry whose field 3, 7, 8, or 9 are blank"; a 0 on the GRID overrides the default (basic / no
+// constraints); "Only one GRDSET entry may appear". System 5 as system 1 of kSmall: origin (1, 2, 3), x = (0,1,0),
+// y = (-1,0,0), z = (0,0,1). The GRDSET comes after the grids (bulk data is not ordered).
+TEST(Bdf, GrdsetDefaultsForBlankGridFields) {
+    const std::string text =
+        "BEGIN BULK\n"
+        "CORD2R,5,,1.,2.,3.,1.,2.,4.\n"
+        ",1.,3.,3.\n"
+        "GRID,1,,2.,.5,-1.\n"           // CP and CD from GRDSET: basic (1,2,3) + 2 x + .5 y - z = (.5, 4, 2), CD 5
+        "GRID,2,0,2.,.5,-1.,0,0\n"      // explicit zeros: basic location and axes, no constraints
+        "GRID,3,,2.,.5,-1.,0,1\n"       // CP from GRDSET, CD basic, PS 1
+        "GRDSET,,5,,,,5,246,\n"
+        "ENDDATA\n";
+    const BulkData d = parseBdf(text, "grdset.bdf");
+    const Eigen::Matrix3d R5 = columns({0, 1, 0}, {-1, 0, 0}, {0, 0, 1});
+    EXPECT_EQ(d.grids.at(1).cp, 5);
+    EXPECT_EQ(d.grids.at(1).cd, 5);
+    EXPECT_LE((d.grids.at(1).x_basic - Eigen::Vector3d(0.5, 4, 2)).norm(), 1e-12);
+    EXPECT_LE((d.grids.at(1).R_basic_cd - R5).norm(), 1e-12);
+    EXPECT_EQ(d.grids.at(2).cp, 0);
+    EXPECT_LE((d.grids.at(2).x_basic - Eigen::Vector3d(2, 0.5, -1)).norm(), 1e-12);
+    EXPECT_LE((d.grids.at(2).R_basic_cd - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_LE((d.grids.at(3).x_basic - Eigen::Vector3d(0.5, 4, 2)).norm(), 1e-12);
+    EXPECT_LE((d.grids.at(3).R_basic_cd - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_EQ(d.ignoredCards.count("GRDSET"), 0u);  // read, not skipped
+
+    const std::string f = "grdset_bad.bdf";
+    expectInputError([&] { parseBdf("GRDSET,,,,,,,1\nGRID,1,,0.,0.,0.\nGRDSET,,,,,,,2\n", f); }, f, 3, "GRDSET",
+                     "only one GRDSET entry may appear in the bulk data (first at grdset_bad.bdf:1)");
+    expectInputError([&] { parseBdf("GRDSET,1,,,,,,1\n", f); }, f, 1, "GRDSET field 2", "must be blank");
+    // an undefined default system names the GRDSET field and the grid that took it
+    expectInputError([&] { parseBdf("GRID,1,,0.,0.,0.\nGRDSET,,,,,,8\n", f); }, f, 2,
+                     "GRDSET field 7 (CD), the default of the blank field of GRID 1", "coordinate system is not defined");
+    expectInputError([&] { parseBdf("GRDSET,,,,,,,7\n", f); }, f, 1, "GRDSET field 8 (PS)", "digits 1-6");
+}
+
+TEST(Bdf, GrdsetPsAndSeidAndTheWriterKeepsThem) {
+    const BulkData d = parseBdf("GRDSET,,,,,,,246,3\nGRID,1,,0.,0.,0.\nGRID,2,,0.,0.,0.,,0,0\nGRID,3,,0.,0.,0.,,5\n", "ps.bdf");
+    EXPECT_EQ(d.grids.at(1).ps, "246");
+    EXPECT_EQ(d.grids.at(1).seid, 3);
+    EXPECT_EQ(d.grids.at(2).ps, "");
+    EXPECT_EQ(d.grids.at(2).seid, 0);
+    EXPECT_EQ(d.grids.at(3).ps, "5");
+    EXPECT_EQ(d.grids.at(3).seid, 3);
+    for (BdfFieldWidth w : {BdfFieldWidth::Large, BdfFieldWidth::Small}) {
+        const BulkData back = parseBdf(formatBdf(d, w), "ps_back.bdf");
+        for (int id : {1, 2, 3}) {
+            EXPECT_EQ(back.grids.at(id).ps, d.grids.at(id).ps) << id;
+            EXPECT_EQ(back.grids.at(id).seid, d.grids.at(id).seid) << id;
+        }
+    }
+}

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "nastran_test_util.hpp"
 #include "whirl/nastran/op4.hpp"
@@ -302,4 +304,91 @@ TEST(Op4, HandBuiltBigEndianBinary) {
     // a truncated copy names the byte where it stops
     expectInputError([&] { parseOp4(b.substr(0, 50), "be.op4"); }, "be.op4", 0, "OP4 matrix PHG",
                      "binary file is truncated");
+}
+
+namespace {
+std::string dataFile(const std::string& name) {
+    return std::string(WHIRL_SOURCE_DIR) + "/tests/data/nastran/" + name;
+}
+std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+const Op4Matrix& byName(const std::vector<Op4Matrix>& all, const std::string& name) {
+    for (const Op4Matrix& m : all)
+        if (m.name == name) return m;
+    throw std::runtime_error("no matrix " + name);
+}
+}  // namespace
+
+// Files written by MSC.Nastran 2007 (tests/data/nastran/README.md, from pyYeti's test data): the same RMAT,
+// CMAT and RCMAT = RMAT + i CMAT once dense in 1P,5E16.9 and once sparse (non-BIGMAT strings) in 1P,3E21.14.
+// Cross-checks: within each file RCMAT's real part is RMAT and its imaginary part CMAT's, exactly (the same
+// numbers written twice); between the files RMAT agrees to the dense file's 10 significant digits (rounding:
+// relative error <= 5e-10).
+TEST(Op4, MscNastranWrittenFilesDenseAndSparse) {
+    const std::vector<Op4Matrix> dense = readOp4Matrices(dataFile("msc2007_double_dense_ascii.op4"));
+    const std::vector<Op4Matrix> sparse = readOp4Matrices(dataFile("msc2007_double_nonbigmat_ascii.op4"));
+    for (const auto* all : {&dense, &sparse}) {
+        ASSERT_EQ(all->size(), 3u);
+        const Op4Matrix &r = byName(*all, "RMAT"), &c = byName(*all, "CMAT"), &rc = byName(*all, "RCMAT");
+        EXPECT_EQ(r.real.rows(), 25);
+        EXPECT_EQ(r.real.cols(), 31);
+        EXPECT_EQ(r.type, 2);
+        EXPECT_EQ(c.type, 4);
+        EXPECT_TRUE(c.real.isZero(0.0));
+        EXPECT_EQ((rc.real - r.real).cwiseAbs().maxCoeff(), 0.0);
+        EXPECT_EQ((rc.imag - c.imag).cwiseAbs().maxCoeff(), 0.0);
+    }
+    EXPECT_EQ(byName(dense, "RMAT").real(6, 1), -4.062035008e+02);  // column 2 from row 7: the file's first number
+    EXPECT_EQ(byName(sparse, "RMAT").real(6, 1), -4.06203500751366e+02);
+    EXPECT_LE(maxRelError(byName(dense, "RMAT").real, byName(sparse, "RMAT").real), 5e-10);
+    EXPECT_LE(maxRelError(byName(dense, "CMAT").imag, byName(sparse, "CMAT").imag), 5e-10);
+}
+
+// The numbers must fit the header's Fortran format (Ew.d fills its w columns to the last one; nothing follows a
+// line's last field; I8 integers are right-aligned). A diagonal KHH as NASTRAN writes it (one number per
+// column record) in 16-character fields under a 1P,5E15.8 header was read cut at 15 characters: 1.5e+02 read
+// as 1.5e+0, frequencies off by 10 (the campaign's 2.04-48.2 Hz read as 0.036-0.39 Hz). Now an error naming
+// the file and the line.
+TEST(Op4, NumbersThatDoNotFitTheHeaderFormatAreAnError) {
+    const std::string khh16 =
+        "       2       2       6       1KHH     1P,5E15.8\n"
+        "       1       1       1\n"
+        " 1.500000000E+02\n"
+        "       2       2       1\n"
+        " 4.000000000E+03\n"
+        "       3       1       1\n"
+        " 1.000000000E+00\n";
+    expectInputError([&] { parseOp4(khh16, "khh16.op4"); }, "khh16.op4", 3, "OP4 matrix KHH column 1",
+                     "the numbers do not fit the header's format 1P,5E15.8 (5 per line, 15 characters each)");
+    // the same numbers under their own format read exactly
+    std::string ok = khh16;
+    ok.replace(ok.find("5E15.8"), 6, "5E16.9");
+    const Eigen::MatrixXd k = parseOp4(ok, "khh.op4").at(0).real;
+    EXPECT_EQ(k(0, 0), 150.0);
+    EXPECT_EQ(k(1, 1), 4000.0);
+    // narrower numbers (1P,E14.7) under a 15-character format: the field does not end in its last column
+    expectInputError(
+        [&] {
+            parseOp4("       1       1       6       1KHH     1P,5E15.8\n       1       1       1\n 1.5000000E+02\n"
+                     "       2       1       1\n 1.00000000E+00\n",
+                     "narrow.op4");
+        },
+        "narrow.op4", 3, "OP4 matrix KHH column 1", "number 1 of the line does not end in column 15");
+    // a full line of 16-character fields under 15: the line goes on after the fifth field
+    const std::string solver = readAll(dataFile("msc2007_double_dense_ascii.op4"));
+    std::string cut = solver;
+    cut.replace(cut.find("1P,5E16.9"), 9, "1P,5E15.8");
+    expectInputError([&] { parseOp4(cut, "cut.op4"); }, "cut.op4", 3, "OP4 matrix RMAT column 2",
+                     "the line goes on after the 5 number(s) expected in columns 1-75");
+    // integers: a column record in 3I6 (not right-aligned in the I8 fields), text after a column record
+    const std::string head = "       1       3       2       2KHH     1P,3E23.16\n";
+    const std::string end = "       2       1       1\n 1.0000000000000000E+00\n";
+    expectInputError([&] { parseOp4(head + "     1     1     1\n 1.0000000000000000E+00\n" + end, "i6.op4"); }, "i6.op4", 2,
+                     "OP4 matrix KHH", "must end in column 8 (Fortran I8, right-aligned)");
+    expectInputError([&] { parseOp4(head + "       1       1       1       7\n 1.0000000000000000E+00\n" + end, "x.op4"); },
+                     "x.op4", 2, "OP4 matrix KHH column 1", "does not fit its format");
 }

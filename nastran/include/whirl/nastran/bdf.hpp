@@ -6,7 +6,8 @@
 // comment; a tab moves to the next 8-column stop. Lines before BEGIN BULK (when the file has one) and after
 // ENDDATA are skipped; INCLUDE 'file' is read in place (path relative to the including file). Real fields
 // take NASTRAN forms ("1.", ".5+2", "1.-3", "2.5D0") and must have a decimal point or an exponent.
-// Other cards are skipped and counted in BulkData::ignoredCards.
+// GRDSET gives the defaults of the blank CP, CD, PS and SEID fields of every GRID (an explicit 0 on the GRID
+// overrides it; one GRDSET at most). Other cards are skipped and counted in BulkData::ignoredCards.
 #pragma once
 
 #include <map>
@@ -39,6 +40,8 @@ struct Grid {
     // Rotation from the grid's displacement components to basic: u_basic = R_basic_cd * u_cd (for T and R);
     // for a cylindrical or spherical CD system the local (r, theta, z) / (r, theta, phi) axes at the grid.
     Eigen::Matrix3d R_basic_cd = Eigen::Matrix3d::Identity();
+    std::string ps;                                  // permanent single-point constraints (digits 1-6), "" none
+    int seid = 0;                                    // superelement ID
     std::string file;
     int line = 0;
 };
@@ -51,16 +54,18 @@ struct BulkData {
 
 // Reads the bulk data and resolves every grid and system to basic. InputError (FILE:LINE: key 'GRID 1001
 // field 4 (X1)': rule) for a bad number or integer, a field format the reader does not know, a malformed GRID
-// or CORD card, a duplicate grid or system ID, an undefined or cyclic system reference, a CORD1x grid that
-// does not exist, degenerate system points, and a missing INCLUDE file.
+// or CORD card (a CORD2x without the continuation that holds C), a duplicate grid or system ID, a second
+// GRDSET, an undefined or cyclic system reference, a CORD1x grid that does not exist, degenerate system points,
+// and a missing INCLUDE file.
 BulkData readBdf(const std::string& path);
 BulkData parseBdf(const std::string& text, const std::string& file);
 
 enum class BdfFieldWidth { Small, Large };
 
 // Bulk data text / file: every system as CORD2R/C/S relative to basic (RID 0, points A, B, C from origin and
-// axes), then every GRID with its CP, CD and x_cp; BEGIN BULK ... ENDDATA around them. Large field keeps
-// about 11 significant digits, small field about 5. whirl::Error for a non-finite value.
+// axes), then every GRID with its CP, CD, x_cp (and PS, SEID when set; no GRDSET); BEGIN BULK ... ENDDATA
+// around them. Large field keeps about 11 significant digits, small field about 5. whirl::Error for a
+// non-finite value.
 std::string formatBdf(const BulkData& data, BdfFieldWidth width = BdfFieldWidth::Large);
 void writeBdf(const std::string& path, const BulkData& data, BdfFieldWidth width = BdfFieldWidth::Large);
 
