@@ -232,6 +232,7 @@ ordered_json inputsJson(const ModalModelFile& m, const std::string& method, doub
                                                                     {"status", m.dlm->cache_status}}}}
                                         : ordered_json(nullptr)},
             {"propellers", props},
+            {"model_warnings", m.warnings},  // inputs implausible for the declared units (logged when read)
             {"conventions", conventionsJson()}};
 }
 

@@ -662,7 +662,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
             sg.ids = dlmIn->gridIds();
             sg.fail = [&](int id, const std::string& rule) { detail::failAtSplineGrid(ae, *dlmIn, id, rule); };
         }
-        NastranStructure ns = readNastranStructure(st, grids, uf, sg);
+        NastranStructure ns = readNastranStructure(st, grids, out.units, uf, sg);
         if (dlmIn)
             nastranGrids = dlm::StructuralGrids{sg.ids, ns.spline_xyz, ns.spline_modes,
                                                 fmt::format("bulk data {}, punch file {}", ns.bdf, ns.punch)};
@@ -674,6 +674,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
         nastranHubModes = std::move(ns.hub_modes);
         out.structure_modes = ns.modes;
         out.structure_sources = {ns.op4, ns.punch, ns.bdf};
+        out.warnings.insert(out.warnings.end(), ns.warnings.begin(), ns.warnings.end());
     } else {
         for (const char* k : {"op4", "punch", "bdf", "modes"})
             if (st.has(k)) st.fail(k, "used only with format: nastran");

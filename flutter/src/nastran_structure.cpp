@@ -8,7 +8,9 @@
 #include "whirl/nastran/punch.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cctype>
@@ -39,6 +41,91 @@ const nastran::Op4Matrix* findMatrix(const std::vector<nastran::Op4Matrix>& all,
     for (const auto& m : all)
         if (upper(m.name) == name) return &m;
     return nullptr;
+}
+
+// The punch eigenvalues against the OP4's generalised matrices, mode by mode: for NASTRAN's modes KHH_jj =
+// lambda_j MHH_jj (a normal mode's generalised stiffness is its eigenvalue times its generalised mass), in any
+// unit system. A KHH or MHH from another model, or with entries swapped, gives another flutter result without
+// any other sign. Relative tolerance 1e-4 (the punch file's 7 digits leave 5e-7), and an absolute one of
+// (2 pi 0.01 Hz)^2 for rigid-body modes, whose eigenvalues are round-off.
+constexpr double kEigenvalueRelTol = 1e-4;
+constexpr double kRigidNoiseHz = 0.01;
+
+void checkEigenvalues(const Record& st, const NastranStructure& s, const nastran::PunchEigenvectors& vec, const std::vector<int>& sel) {
+    const double floor = std::pow(2.0 * kPi * kRigidNoiseHz, 2);
+    for (std::size_t j = 0; j < sel.size(); ++j) {
+        const auto jj = static_cast<Eigen::Index>(j);
+        const double ratio = s.K(jj, jj) / s.M(jj, jj), lambda = vec.modes[static_cast<std::size_t>(sel[j])].eigenvalue;
+        if (!(std::abs(ratio - lambda) <= kEigenvalueRelTol * std::max(std::abs(ratio), std::abs(lambda)) + floor))
+            st.fail("op4",
+                    fmt::format("KHH and MHH of {} do not belong to the eigenvalues of the punch file {}: mode {} has KHH_jj / MHH_jj "
+                                "= {:.7g} / {:.7g} = {:.7g} (rad/s)^2, the punch eigenvalue is {:.7g} (rad/s)^2 (allowed: relative "
+                                "{:g}, absolute (2 pi {:g} Hz)^2 for rigid-body modes); the OP4 matrices and the eigenvectors must "
+                                "come from the same NASTRAN run",
+                                s.op4, s.punch, s.modes[j], s.K(jj, jj), s.M(jj, jj), ratio, lambda, kEigenvalueRelTol, kRigidNoiseHz),
+                    fmt::format("{:.7g} vs {:.7g}", ratio, lambda));
+    }
+}
+
+std::string otherUnitSystem(const std::string& u) { return u == "SI" ? "t-mm-s" : "SI"; }
+
+// GRID coordinates that no aircraft has in the declared units: beyond 200 m from the basic origin (a model in
+// mm read as m), or all grids within 0.1 m of each other (a model in m read as mm; a whirl-flutter model spans
+// at least a propeller radius).
+constexpr double kMaxCoordinateM = 200.0, kMinExtentM = 0.1;
+
+void checkCoordinates(NastranStructure& s, const nastran::BulkData& bulk, const std::string& units, const tm::UnitFactors& f) {
+    if (bulk.grids.empty()) return;
+    Eigen::Vector3d lo = bulk.grids.begin()->second.x_basic, hi = lo;
+    const nastran::Grid* far = &bulk.grids.begin()->second;
+    for (const auto& [id, g] : bulk.grids) {
+        lo = lo.cwiseMin(g.x_basic);
+        hi = hi.cwiseMax(g.x_basic);
+        if (g.x_basic.norm() > far->x_basic.norm()) far = &g;
+    }
+    const double r = far->x_basic.norm() * f.length, extent = (hi - lo).norm() * f.length;
+    const double toOther = f.length / tm::unitFactorsToSi(otherUnitSystem(units)).length;
+    if (r > kMaxCoordinateM)
+        s.warnings.push_back(fmt::format("bulk data {}: GRID {} ({}:{}) lies {:.4g} m from the basic origin with units: {}, farther than "
+                                         "any aircraft spans (> {:g} m); is the NASTRAN model in {} (then {:.4g} m)?",
+                                         s.bdf, far->id, far->file, far->line, r, units, kMaxCoordinateM, otherUnitSystem(units),
+                                         r / toOther));
+    else if (bulk.grids.size() > 1 && extent > 0.0 && extent < kMinExtentM)
+        s.warnings.push_back(fmt::format("bulk data {}: its {} GRIDs lie within {:.4g} m of each other with units: {} (less than {:g} m, "
+                                         "smaller than a propeller); is the NASTRAN model in {} (then {:.4g} m)?",
+                                         s.bdf, bulk.grids.size(), extent, units, kMinExtentM, otherUnitSystem(units),
+                                         extent / toOther));
+}
+
+// The aircraft's mass from the punch file's six rigid-body modes (|f| < 0.1 Hz) at the hub grid: with the
+// hub motions Phi_R (6 x 6, basic, SI) and their generalised mass M_R, the rigid-body mass matrix about the
+// hub is Phi_R^-T M_R Phi_R^-1, whose translational block is m I. Unit mix-ups move m by 1e3 (t-mm-s data read
+// as SI: a 5 t aircraft weighs 5 kg); outside 10 kg .. 1000 t is a warning.
+constexpr double kRigidHz = 0.1, kMinMassKg = 10.0, kMaxMassKg = 1e6;
+
+void checkRigidBodyMass(NastranStructure& s, const nastran::PunchEigenvectors& vec, int row, int grid, const MatXd& mhh,
+                        const std::string& units, const tm::UnitFactors& f) {
+    std::vector<int> rigid;
+    for (std::size_t k = 0; k < vec.modes.size(); ++k)
+        if (std::abs(vec.modes[k].eigenvalue) < std::pow(2.0 * kPi * kRigidHz, 2)) rigid.push_back(static_cast<int>(k));
+    if (rigid.size() != 6 || row < 0 || row >= static_cast<int>(vec.points.size())) return;
+    Mat6d phi, MR;
+    for (int a = 0; a < 6; ++a) {
+        for (int i = 0; i < 6; ++i) phi(i, a) = vec.modes[static_cast<std::size_t>(rigid[a])].components(row, i) * f.dof[i];
+        for (int b = 0; b < 6; ++b) MR(a, b) = mhh(rigid[a], rigid[b]) * f.energy;
+    }
+    const Eigen::FullPivLU<Mat6d> lu(phi);
+    if (!lu.isInvertible() || lu.rcond() < 1e-10) return;  // six modes that are not the six rigid-body motions
+    const Mat6d Pinv = lu.inverse();
+    const Mat6d Mrb = Pinv.transpose() * MR * Pinv;
+    const double m = Mrb.topLeftCorner<3, 3>().trace() / 3.0;
+    if (!(m > 0.0) || (Mrb.topLeftCorner<3, 3>() - m * Eigen::Matrix3d::Identity()).norm() > 0.05 * m) return;
+    if (m >= kMinMassKg && m <= kMaxMassKg) return;
+    const tm::UnitFactors o = tm::unitFactorsToSi(otherUnitSystem(units));
+    const double mOther = m * (o.energy / f.energy) / std::pow(o.length / f.length, 2);
+    s.warnings.push_back(fmt::format("punch file {}: the six rigid-body modes give the aircraft a mass of {:.4g} kg at GRID {} with units: "
+                                     "{} (outside {:g} kg .. {:g} t); is the NASTRAN model in {} (then {:.4g} kg)?",
+                                     s.punch, m, grid, units, kMinMassKg, kMaxMassKg / 1e3, otherUnitSystem(units), mOther));
 }
 
 int parseInt(const Record& r, const std::string& key, const std::string& tok) {
@@ -80,8 +167,8 @@ std::vector<int> parseModeSelection(const Record& r, const std::string& key) {
     return out;
 }
 
-NastranStructure readNastranStructure(const Record& st, const std::vector<NastranGridRequest>& grids, const tm::UnitFactors& f,
-                                      const SplineGridRequest& spline) {
+NastranStructure readNastranStructure(const Record& st, const std::vector<NastranGridRequest>& grids, const std::string& unit_system,
+                                      const tm::UnitFactors& f, const SplineGridRequest& spline) {
     NastranStructure out;
     for (const char* k : {"op4", "punch", "bdf"})
         if (!st.has(k)) st.fail(k, "required for format nastran");
@@ -191,6 +278,7 @@ NastranStructure readNastranStructure(const Record& st, const std::vector<Nastra
     }
     out.K = matrix("KHH", true);
     symmetric("KHH", out.K);
+    checkEigenvalues(st, out, vec, sel);
     out.D = matrix("BHH", false);
     const MatXd K4 = matrix("K4HH", false);
     if (K4.size()) {
@@ -259,6 +347,13 @@ NastranStructure readNastranStructure(const Record& st, const std::vector<Nastra
             for (int i = 0; i < 6; ++i) out.spline_modes(6 * static_cast<Eigen::Index>(ig) + i, j) = c(row, i) * f.dof[i];
         }
     }
+    // ---- plausibility for the declared units (warnings: the run goes on) ----
+    checkCoordinates(out, bulk, unit_system, f);
+    if (!grids.empty()) {
+        const auto it = std::find_if(vec.points.begin(), vec.points.end(), [&](const nastran::PunchPoint& p) { return p.id == grids.front().grid; });
+        checkRigidBodyMass(out, vec, static_cast<int>(it - vec.points.begin()), grids.front().grid, findMatrix(mats, "MHH")->real, unit_system, f);
+    }
+    for (const auto& w : out.warnings) spdlog::warn("{}", w);
     return out;
 }
 

@@ -28,12 +28,17 @@ struct NastranStructure {
     std::vector<Eigen::Vector3d> spline_xyz;
     MatXd spline_modes;
     std::string op4, punch, bdf;    // resolved paths
+    // inputs that look implausible for the declared units (GRID coordinates, the rigid-body mass); logged as warnings
+    std::vector<std::string> warnings;
 };
 
 // Reads and checks the NASTRAN files named by the structure record `st` (keys op4, punch, bdf, modes; paths
-// relative to the model file) and converts them to SI with `units` (the model file's unit system, the one
-// table of tm_ops.hpp). Throws whirl::InputError naming the model file, the line and key, and the rule
-// (with the NASTRAN file's own FILE:LINE: key message where the error is inside it).
+// relative to the model file) and converts them to SI with `units` (the factors of the model file's unit system
+// `unit_system`, the one table of tm_ops.hpp). Throws whirl::InputError naming the model file, the line and key,
+// and the rule (with the NASTRAN file's own FILE:LINE: key message where the error is inside it); also when
+// KHH_jj / MHH_jj of a selected mode differs from its punch eigenvalue (relative 1e-4, absolute (2 pi 0.01 Hz)^2).
+// Plausibility for the declared units (GRID coordinates beyond 200 m or all within 0.1 m; a rigid-body mass from
+// six rigid-body modes outside 10 kg .. 1000 t) goes to `warnings` (and spdlog::warn), not errors.
 // `spline_grids`: GRID IDs of the doublet-lattice splines (aero kind dlm); a missing one is reported through
 // `fail_spline_grid(id, rule)` (which throws an InputError at the spline's key).
 struct SplineGridRequest {
@@ -41,7 +46,8 @@ struct SplineGridRequest {
     std::function<void(int id, const std::string& rule)> fail;
 };
 NastranStructure readNastranStructure(const schema::Record& st, const std::vector<NastranGridRequest>& grids,
-                                      const tm::UnitFactors& units, const SplineGridRequest& spline_grids = {});
+                                      const std::string& unit_system, const tm::UnitFactors& units,
+                                      const SplineGridRequest& spline_grids = {});
 
 // "1:50", "7:50", "1,3,5:9": mode numbers in the order given; InputError at `key` of `r` for bad syntax,
 // an empty or reversed range, or a number given twice.

@@ -97,6 +97,10 @@ TEST(AirframeCli, OutExportsTheModalModelFiles) {
         const auto fj = nlohmann::json::parse(fl.out);
         EXPECT_EQ(fj["n_modes"], 14) << f;
         EXPECT_EQ(fj["propellers"].size(), 2u) << f;
+        // the export is consistent: KHH_jj / MHH_jj = the punch eigenvalues (checked on reading), and neither the GRID
+        // coordinates nor the rigid-body mass of the exported t-mm-s files look like another unit system
+        ASSERT_TRUE(fj.contains("model_warnings")) << f;
+        EXPECT_TRUE(fj["model_warnings"].empty()) << f << ": " << fj["model_warnings"].dump();
     }
 }
 

@@ -24,6 +24,7 @@ struct NastranFiles {
     std::map<int, int> cd;                           // grid -> CD system ID (0 = basic)
     std::map<int, Eigen::Matrix3d> systems;          // CD system ID -> R_basic_local (exact entries in the tests)
     nastran::Op4WriteOptions op4Options;
+    double length_unit_m = 1.0;  // the files' length unit (1e-3: mm): GRID id at x = id mm, a plausible size
 
     // Writes DIR/model.op4, DIR/modes.pch, DIR/grids.bdf.
     void write(const std::filesystem::path& dir) const {
@@ -58,7 +59,7 @@ struct NastranFiles {
             nastran::Grid g;
             g.id = id;
             g.cd = cd.count(id) ? cd.at(id) : 0;
-            g.x_cp = Eigen::Vector3d(1000.0 + id, 0.0, 250.0);
+            g.x_cp = Eigen::Vector3d(1e-3 * id, 0.0, 0.0) / length_unit_m;  // id 1001: 1.001 m
             bulk.grids[id] = g;
             pe.points.push_back({id, 'G'});
         }

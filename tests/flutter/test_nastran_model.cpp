@@ -72,6 +72,12 @@ std::vector<double> speedList(double a, double b, int n) {
     return v;
 }
 
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : " | ") + x;
+    return s;
+}
+
 // Each flutter point of b equals the one of a (same count, V to `tol` relative).
 void expectSameFlutterPoints(const FlutterResult& a, const FlutterResult& b, double tol, const std::string& what) {
     ASSERT_FALSE(a.flutter_points.empty()) << what << ": the reference model has no flutter point";
@@ -169,6 +175,7 @@ flutter:
 )");
     const ModalModelFile a = loadModalModelFile(inl, testResolver()), b = loadModalModelFile(nas, testResolver());
     EXPECT_EQ(b.structure_format, "nastran");
+    EXPECT_EQ(joined(b.warnings), "");  // a plausible SI model: no unit warning
     EXPECT_EQ(b.structure_modes, (std::vector<int>{2, 3}));
     EXPECT_EQ(b.model.mode_names, (std::vector<std::string>{"mode2", "mode3"}));
     EXPECT_EQ((a.model.M - b.model.M).norm(), 0.0) << b.model.M;  // MHH as given (not identity)
@@ -219,6 +226,7 @@ NastranFiles pylonTmm() {
     f.basic[1001] = u;
     f.cd[1001] = 9;
     f.systems[9] = test::permutedAxes();
+    f.length_unit_m = 1e-3;
     return f;
 }
 const char* kNodeAxesXAftZUp = "    node_axes: [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]\n";
@@ -409,4 +417,126 @@ TEST(NastranModelBadInput, BrokenFiles) {
         writeText(dir / "grids.bdf", bdf);
     }
     EXPECT_NO_THROW(parseModalModelText(nastranModel("SI", "2:3", hr), file, testResolver()));
+}
+
+// ---- the punch eigenvalues against KHH / MHH (issue 7) ----
+// A normal mode's generalised stiffness is its eigenvalue times its generalised mass (KHH_jj = lambda_j MHH_jj,
+// any unit system). Files of one NASTRAN run agree to the punch file's 7 digits; KHH entries swapped or from
+// another model were read without a sign and gave another flutter speed. Now an InputError with the mode and
+// both values; the tolerance is 1e-4 relative and (2 pi 0.01 Hz)^2 absolute for rigid-body modes.
+TEST(NastranModelBadInput, PunchEigenvaluesMustMatchKhhOverMhh) {
+    const std::string hr = std::string(kHrAttachment) + "    grid: 1001\n";
+    auto load = [&](const std::string& name, const NastranFiles& files, const std::string& modes) {
+        const fs::path dir = dirFor(name);
+        files.write(dir);
+        return std::make_pair((dir / "m.yaml").string(), nastranModel("SI", modes, hr));
+    };
+    // KHH of modes 2 and 3 swapped (the punch eigenvalues stay): mode 2 has 1.66e5 / 34.82 = 4767.37 instead of 3934.52
+    NastranFiles f = pylonSi();
+    std::swap(f.KHH(1, 1), f.KHH(2, 2));
+    f.K4HH.resize(0, 0);
+    auto [file, text] = load("eig_swapped", f, "2:3");
+    expectInputError(file, text, "structure.op4",
+                     {file, "model.op4", "modes.pch", "mode 2 has KHH_jj / MHH_jj = 166000 / 34.82 = 4767.375", "the punch eigenvalue is 3934.52"});
+    // KHH from another model: 1 % stiffer pitch
+    f = pylonSi();
+    f.KHH(1, 1) *= 1.01;
+    f.K4HH.resize(0, 0);
+    std::tie(file, text) = load("eig_other", f, "2:3");
+    expectInputError(file, text, "structure.op4", {"mode 2 has KHH_jj / MHH_jj", "same NASTRAN run"});
+    // within the tolerance: 5e-5 relative on an elastic mode, round-off eigenvalues of the rigid-body mode 1
+    f = pylonSi();
+    f.eigenvalues[1] *= 1.0 + 5e-5;
+    f.eigenvalues[0] = -2.5e-3;  // K_11 = 0: |0 - (-2.5e-3)| < (2 pi 0.01)^2 = 3.9e-3
+    std::tie(file, text) = load("eig_within", f, "1:3");
+    EXPECT_NO_THROW(parseModalModelText(text, file, testResolver()));
+    f.eigenvalues[0] = -5e-3;  // beyond the rigid-body floor
+    std::tie(file, text) = load("eig_rigid", f, "1:3");
+    expectInputError(file, text, "structure.op4", {"mode 1 has KHH_jj / MHH_jj = 0 / 50 = 0"});
+    // a mode that is not selected is not checked (it does not enter the model)
+    f = pylonSi();
+    f.eigenvalues[0] = 7.0;
+    std::tie(file, text) = load("eig_unselected", f, "2:3");
+    EXPECT_NO_THROW(parseModalModelText(text, file, testResolver()));
+}
+
+// ---- plausibility warnings for the declared units (issue 11c) ----
+namespace {
+// A free aircraft: six mass-normalised rigid-body modes of a 5000 kg body whose mass centre is c from the hub
+// grid (inertia J_cg), and the two pylon modes; SI. With B = [I, -[c]x] the rigid-body mass matrix about the hub
+// is M_rb = m B^T B + diag(0, J_cg) = L L^T, and Phi_R = L^-T has Phi_R^T M_rb Phi_R = I (MHH = I).
+// In t-mm-s: MHH and KHH / 1e-3 (energy), hub translations / 1e-3 (mm) (thesis Eq. 4.5).
+NastranFiles freeAircraft(bool tmm) {
+    const double m = 5000.0;
+    const Eigen::Vector3d c(0.5, 2.0, -0.3);
+    Eigen::Matrix3d cx;
+    cx << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+    Eigen::Matrix<double, 3, 6> B;
+    B << Eigen::Matrix3d::Identity(), -cx;
+    Mat6d Mrb = m * B.transpose() * B;
+    Mrb.bottomRightCorner<3, 3>() += Eigen::Vector3d(4000.0, 9000.0, 12000.0).asDiagonal();
+    const Eigen::LLT<Mat6d> llt(Mrb);
+    const Mat6d phiR = llt.matrixL().transpose().solve(Mat6d::Identity());
+    NastranFiles f;
+    const int n = 8;
+    f.MHH = Eigen::MatrixXd::Identity(n, n);
+    f.KHH = Eigen::MatrixXd::Zero(n, n);
+    f.KHH(6, 6) = 1.37e5 / 34.82;
+    f.KHH(7, 7) = 1.66e5 / 34.82;
+    f.eigenvalues = {1e-6, -2e-6, 3e-6, 0.0, 4e-6, -1e-6, 1.37e5 / 34.82, 1.66e5 / 34.82};
+    Eigen::Matrix<double, 6, Eigen::Dynamic> u(6, n);
+    u.leftCols(6) = phiR;
+    u.col(6) << 0.0, 0.0, -0.85, 0.0, 1.0, 0.0;
+    u.col(7) << 0.0, 0.85, 0.0, 0.0, 0.0, 1.0;
+    if (tmm) {
+        f.MHH /= 1e-3;
+        f.KHH /= 1e-3;
+        u.topRows(3) /= 1e-3;
+        f.length_unit_m = 1e-3;
+    }
+    f.basic[1001] = u;
+    f.basic[3003] = Eigen::Matrix<double, 6, Eigen::Dynamic>::Constant(6, n, 0.1);
+    f.cd[1001] = 9;
+    f.systems[9] = test::permutedAxes();
+    return f;
+}
+
+std::vector<std::string> warningsOf(const std::string& name, const NastranFiles& files, const std::string& units,
+                                    const std::string& modes = "7:8") {
+    const fs::path dir = dirFor(name);
+    files.write(dir);
+    return parseModalModelText(nastranModel(units, modes, std::string(kHrAttachment) + "    grid: 1001\n"), (dir / "m.yaml").string(),
+                               testResolver())
+        .warnings;
+}
+bool hasWarning(const std::vector<std::string>& w, const std::vector<std::string>& needles) {
+    for (const auto& x : w) {
+        bool all = true;
+        for (const auto& n : needles) all = all && x.find(n) != std::string::npos;
+        if (all) return true;
+    }
+    return false;
+}
+}  // namespace
+
+// units: SI on a t-mm-s NASTRAN model (and the reverse) ran without a word. The GRID coordinates and the
+// aircraft mass from the rigid-body modes (exactly 5000 kg in the consistent reading) show it: warnings,
+// not errors (the model may be strange), in ModalModelFile::warnings (flutter.json model_warnings).
+TEST(NastranModel, UnitsThatDoNotFitTheModelGiveWarnings) {
+    // consistent: no warning
+    EXPECT_EQ(joined(warningsOf("units_si_si", freeAircraft(false), "SI")), "");
+    EXPECT_EQ(joined(warningsOf("units_tmm_tmm", freeAircraft(true), "t-mm-s")), "");
+    // t-mm-s files read as SI: grids 1.001 m and 3.003 m away read as 1001 m and 3003 m; the mass 5 kg
+    const std::vector<std::string> a = warningsOf("units_tmm_si", freeAircraft(true), "SI");
+    EXPECT_EQ(a.size(), 2u) << joined(a);
+    EXPECT_TRUE(hasWarning(a, {"grids.bdf", "GRID 3003", "3003 m from the basic origin with units: SI", "in t-mm-s (then 3.003 m)"})) << joined(a);
+    EXPECT_TRUE(hasWarning(a, {"modes.pch", "a mass of 5 kg at GRID 1001 with units: SI", "in t-mm-s (then 5000 kg)"})) << joined(a);
+    // SI files read as t-mm-s: the grids within 2.002 mm, the mass 5e6 kg
+    const std::vector<std::string> b = warningsOf("units_si_tmm", freeAircraft(false), "t-mm-s");
+    EXPECT_EQ(b.size(), 2u) << joined(b);
+    EXPECT_TRUE(hasWarning(b, {"its 2 GRIDs lie within 0.002002 m of each other with units: t-mm-s", "in SI (then 2.002 m)"})) << joined(b);
+    EXPECT_TRUE(hasWarning(b, {"a mass of 5e+06 kg", "in SI (then 5000 kg)"})) << joined(b);
+    // the 2-DOF pylon in t-mm-s read as SI: one grid 1001 "m" away (its one rigid-body mode gives no mass)
+    const std::vector<std::string> c = warningsOf("units_pylon", pylonTmm(), "SI", "2:3");
+    EXPECT_TRUE(hasWarning(c, {"GRID 1001", "1001 m from the basic origin"})) << joined(c);
 }

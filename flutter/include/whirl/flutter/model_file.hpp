@@ -13,7 +13,8 @@
 // NASTRAN's complex stiffness K + i K4HH; the flutter equation's is K (1 + i g) per mode (i g_j K_jj), so a
 // diagonal K4HH becomes g_j = K4_jj / K_jj exactly and a coupled K4HH is refused (InputError). Units: the
 // file's `units` with the one table of common/tm_ops.hpp (generalised matrices x energy factor, hub
-// translations x length factor).
+// translations x length factor). KHH_jj / MHH_jj must equal the punch eigenvalue of each selected mode
+// (InputError otherwise); GRID coordinates and a rigid-body mass implausible for `units` are warnings.
 //
 // TM attachments (issue 10 §2): frame, units, rotation sense, mass_removed against
 // structure_carries_propeller_mass and rho against flutter.rho (relative 1e-9; allow_rho_mismatch) are checked
@@ -73,6 +74,9 @@ struct ModalModelFile {
     std::string structure_format = "inline";  // inline | nastran
     std::vector<int> structure_modes;         // format nastran: NASTRAN mode numbers of the modal coordinates
     std::vector<std::string> structure_sources;  // format nastran: resolved op4, punch, bdf paths
+    // inputs that look implausible (e.g. NASTRAN coordinates or a rigid-body mass that point at another unit
+    // system): logged (spdlog::warn) when read and written to the outputs' `model_warnings`; the run goes on
+    std::vector<std::string> warnings;
     std::vector<PropellerInfo> propellers;
     std::string aero_kind = "none";  // none | tabulated | theodorsen_strips | dlm
     // aero kind dlm: lattice, splines, grids, box modes, Q(k) and its cache (whirl_dlm, dlm/include/whirl/dlm/model_input.hpp)
