@@ -11,6 +11,7 @@
 #include "assembly.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
+#include "whirl/generalized_eigen.hpp"
 
 namespace whirl::airframe {
 
@@ -50,12 +51,19 @@ ModalResult solveModes(const Model& model, const ModalOptions& options) {
     // M phi = mu (K + sigma M) phi, mu = 1 / (lambda + sigma): B = K + sigma M is positive definite for any
     // structure without mechanisms, even free-free with massless DOFs.
     const Eigen::MatrixXd B = Kd + sigma * Md;
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(Md, B, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-    if (ges.info() != Eigen::Success)
-        throw Error("airframe: eigen solution failed (K + s M not positive definite: a mechanism, or a DOF without "
-                    "stiffness and mass coupled only through links?)");
+    const auto ges = solveGeneralizedEigen(
+        Md, B, "airframe modal analysis", fmt::format("K + s M of the {} free DOFs (s = (2 pi shift_hz)^2 = {:.6g} 1/s^2)", n, sigma),
+        "a mechanism, a DOF without stiffness and mass coupled only through links, or a mass matrix with negative inertia");
     const Eigen::VectorXd& mu = ges.eigenvalues();
     const double mu_max = mu.cwiseAbs().maxCoeff();
+    // M positive semi-definite <=> every mu >= 0 (B is positive definite); a negative mu is a motion of negative
+    // kinetic energy (an inertia tensor that is not positive semi-definite), which the filter below would drop
+    // silently. Massless DOFs give mu = 0 to round-off (about 1e-16 mu_max).
+    if (mu.minCoeff() < -1e-10 * mu_max)
+        throw Error(fmt::format("airframe modal analysis: the mass matrix of the {} free DOFs is not positive semi-definite (a motion "
+                                "of negative kinetic energy: generalised eigenvalue mu = {:.6g} of M phi = mu (K + s M) phi, largest "
+                                "{:.6g}); check the concentrated masses' inertia tensors (each must be positive semi-definite)",
+                                n, mu.minCoeff(), mu_max));
     std::vector<int> order;
     for (int i = n - 1; i >= 0; --i)  // mu descending = lambda ascending; mu ~ 0: massless DOFs (infinite f)
         if (mu(i) > 1e-13 * mu_max) order.push_back(i);

@@ -2,6 +2,7 @@
 #include "whirl/flutter/model.hpp"
 
 #include "whirl/error.hpp"
+#include "whirl/generalized_eigen.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
@@ -64,8 +65,8 @@ void ModalModel::validate() const {
 }
 
 void structuralModes(const ModalModel& m, VecXd& omega, MatXd& shapes) {
-    Eigen::GeneralizedSelfAdjointEigenSolver<MatXd> es(0.5 * (m.K + m.K.transpose()), 0.5 * (m.M + m.M.transpose()));
-    if (es.info() != Eigen::Success) throw Error("modal model: the structural eigenproblem (K, M) failed");
+    const auto es = solveGeneralizedEigen(0.5 * (m.K + m.K.transpose()), 0.5 * (m.M + m.M.transpose()), "modal model: structural modes",
+                                          "mass matrix M");
     omega = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
     shapes = es.eigenvectors();
 }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "whirl/error.hpp"
+#include "whirl/generalized_eigen.hpp"
 
 namespace whirl::sim {
 
@@ -206,8 +207,7 @@ const char* ModeEnergy::kind() const {
 }
 
 RealModes realModes(const BeamModel& beam, double omega, int n_modes) {
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(beam.stiffness(omega), beam.mass());
-    if (es.info() != Eigen::Success) throw Error("blade modal analysis: eigenvalue solver failed");
+    const auto es = solveGeneralizedEigen(beam.stiffness(omega), beam.mass(), "blade modal analysis", "blade mass matrix");
     const int n = std::min<int>(n_modes, beam.dofCount());
     RealModes out;
     out.omega_n.resize(n);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "whirl/error.hpp"
+#include "whirl/generalized_eigen.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/chain_blade.hpp"
 
@@ -115,8 +116,8 @@ std::vector<double> modalDampingMatrix(const std::vector<double>& Mv, const std:
                                        double zeta, std::vector<double>& omega) {
     const Eigen::MatrixXd M = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(Mv.data(), n, n);
     const Eigen::MatrixXd K = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(Kv.data(), n, n);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (K + K.transpose()), 0.5 * (M + M.transpose()));
-    if (es.info() != Eigen::Success) throw Error("chain blade: modal analysis of the linearised chain failed");
+    const auto es = solveGeneralizedEigen(0.5 * (K + K.transpose()), 0.5 * (M + M.transpose()), "chain blade: modal analysis of the "
+                                          "linearised chain", "mass matrix");
     omega.resize(n);
     for (int i = 0; i < n; ++i) {
         const double l = es.eigenvalues()[i];

@@ -7,12 +7,16 @@
 // exactly symmetric or antisymmetric (the mirror commutes with K and M).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "airframe_test_models.hpp"
 #include "whirl/airframe/classify.hpp"
 #include "whirl/airframe/modal.hpp"
 #include "whirl/error.hpp"
+#include "whirl/generalized_eigen.hpp"
+
+#include <fmt/format.h>
 
 namespace wa = whirl::airframe;
 using wa::test::addBeamLine;
@@ -26,16 +30,21 @@ wa::ConcentratedMass pointMass(int id, int node, double mass) {
     m.id = id, m.node = node, m.mass_kg = mass;
     return m;
 }
+// A node at x on a spring (stiffness per direction, basic axes) to a fixed node, carrying a point mass (masses[0]).
+wa::Model groundedSpringMass(const wa::Vec3& x, const std::array<double, 6>& stiffness, double mass) {
+    wa::Model m;
+    const int g = addNode(m, 0, 0, 0), p = addNode(m, x[0], x[1], x[2]);
+    m.constraints.push_back({g, "123456"});
+    wa::Spring s;
+    s.id = 1, s.node_a = g, s.node_b = p, s.stiffness = stiffness;
+    m.springs.push_back(s);
+    m.masses.push_back(pointMass(2, p, mass));
+    return m;
+}
 }  // namespace
 
 TEST(AirframeSpringMass, OneDofPerDirection) {
-    wa::Model m;
-    const int g = addNode(m, 0, 0, 0), p = addNode(m, 0.3, 0.2, 0.1);
-    m.constraints.push_back({g, "123456"});
-    wa::Spring s;
-    s.id = 1, s.node_a = g, s.node_b = p, s.stiffness = {4.0e4, 9.0e4, 1.6e5, 0, 0, 0};
-    m.springs.push_back(s);
-    m.masses.push_back(pointMass(2, p, 10.0));
+    const wa::Model m = groundedSpringMass({0.3, 0.2, 0.1}, {4.0e4, 9.0e4, 1.6e5, 0, 0, 0}, 10.0);
     const wa::ModalResult r = wa::solveModes(m, {});
     ASSERT_EQ(r.frequency_hz.size(), 3);  // the rotations of p carry neither stiffness nor mass: dropped
     EXPECT_NEAR(r.frequency_hz(0), hz(4.0e3), 1e-10);
@@ -302,4 +311,61 @@ TEST(AirframeOffsets, ElasticAxisOffsetEqualsRigidlyLinkedBeam) {
     const wa::ModalResult fa = wa::solveModes(a, o), fb = wa::solveModes(b, o);
     ASSERT_EQ(fa.frequency_hz.size(), 10);
     for (int k = 0; k < 10; ++k) EXPECT_NEAR(fa.frequency_hz(k) / fb.frequency_hz(k), 1.0, 1e-10) << "mode " << k;
+}
+
+// A mass matrix that is not positive semi-definite (issue 16). A concentrated mass whose inertia tensor passes the
+// model checks (symmetric, diagonal >= 0) but has the eigenvalues -1, 1, 3 kg m^2, on a 6-DOF spring to ground
+// (k = 1e5 N/m, 1e4 N m/rad). The solve M phi = mu (K + s M) phi then has a negative mu, which the mode filter
+// dropped (one mode fewer, exit 0); with a shift of 100 Hz, K + s M itself is indefinite, and its failed Cholesky
+// factorisation was ignored by Eigen's GeneralizedSelfAdjointEigenSolver (wrong eigenvalues reported as success).
+// Both are errors now. Control: a positive definite tensor (eigenvalues 0.5, 1, 1.5 kg m^2) gives the closed-form
+// frequencies omega^2 = k / m and k_r / J_i (Thomson & Dahleh §2.1, one DOF per principal axis).
+TEST(AirframeModel, MassMatrixThatIsNotPositiveDefiniteIsAnError) {
+    auto model = [](double j01) {
+        wa::Model m = groundedSpringMass({1.0, 0.5, 0.2}, {1e5, 1e5, 1e5, 1e4, 1e4, 1e4}, 10.0);
+        m.masses[0].inertia_kg_m2 = {{{1.0, j01, 0.0}, {j01, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+        return m;
+    };
+    const wa::ModalResult ok = wa::solveModes(model(0.5), {});
+    ASSERT_EQ(ok.frequency_hz.size(), 6);
+    const double expected[6] = {hz(1e4 / 1.5), hz(1e4 / 1.0), hz(1e5 / 10.0), hz(1e5 / 10.0), hz(1e5 / 10.0), hz(1e4 / 0.5)};
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(ok.frequency_hz(k), expected[k], 1e-9 * expected[k]) << k;
+    auto expectError = [](const wa::Model& m, const wa::ModalOptions& o, const std::vector<std::string>& needles) {
+        try {
+            const wa::ModalResult r = wa::solveModes(m, o);
+            ADD_FAILURE() << "no error; " << r.frequency_hz.size() << " modes, lowest " << r.frequency_hz(0) << " Hz";
+        } catch (const whirl::Error& e) {
+            for (const auto& n : needles) EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << n << " not in: " << e.what();
+        }
+    };
+    expectError(model(2.0), {}, {"the mass matrix of the 6 free DOFs is not positive semi-definite", "inertia tensors"});
+    wa::ModalOptions shifted;
+    shifted.shift_hz = 100.0;  // s = (2 pi 100)^2 = 3.95e5 1/s^2: s J has -3.95e5 N m against k_r = 1e4
+    expectError(model(2.0), shifted,
+                {"airframe modal analysis: K + s M of the 6 free DOFs (s = (2 pi shift_hz)^2 = 394784", "(6 x 6) is not positive definite",
+                 "smallest eigenvalue -384784"});
+}
+
+// The one checked generalised eigen-solve (whirl/generalized_eigen.hpp) on a singular and on an indefinite mass
+// matrix: an error with the matrix's name, size and smallest eigenvalue; on a positive definite one the exact
+// eigenvalues of K = diag(2, 12), M = diag(1, 3): 2 and 4.
+TEST(GeneralizedEigen, SingularOrIndefiniteMassIsAnError) {
+    Eigen::MatrixXd K(2, 2), M(2, 2);
+    K << 2.0, 0.0, 0.0, 12.0;
+    M << 1.0, 0.0, 0.0, 3.0;
+    const auto es = whirl::solveGeneralizedEigen(K, M, "test problem", "mass matrix M");
+    EXPECT_NEAR(es.eigenvalues()(0), 2.0, 1e-14);
+    EXPECT_NEAR(es.eigenvalues()(1), 4.0, 1e-14);
+    for (const double m22 : {0.0, -3.0}) {
+        M(1, 1) = m22;
+        try {
+            whirl::solveGeneralizedEigen(K, M, "test problem", "mass matrix M", "a hint");
+            ADD_FAILURE() << "no error for M_22 = " << m22;
+        } catch (const whirl::Error& e) {
+            const std::string w = e.what();
+            EXPECT_NE(w.find("test problem: mass matrix M (2 x 2) is not positive definite"), std::string::npos) << w;
+            EXPECT_NE(w.find(fmt::format("smallest eigenvalue {:.6g}", m22)), std::string::npos) << w;
+            EXPECT_NE(w.find(": a hint"), std::string::npos) << w;
+        }
+    }
 }
