@@ -154,3 +154,23 @@ TEST(Schema, MarkdownListsEveryKey) {
     EXPECT_NE(md.find("## `item`"), std::string::npos);
     EXPECT_EQ(md.find("## `item`"), md.rfind("## `item`")) << "each sub-schema once";
 }
+
+// Review: `{:g}` wrote a default of 2 pi as 6.28319, and the value read back from that text was the rounded one
+// (a propeller file's cl_alpha default 2 pi became 6.28319 in the computation). Defaults keep full precision: the
+// value read is the declared double, and the reference shows its shortest round-trip text.
+TEST(Schema, DefaultsKeepFullPrecision) {
+    static const Schema s = [] {
+        Schema s("precise", "defaults");
+        s.real("slope", "1/rad", "lift slope").def(2 * kPi).positive();
+        s.real("tiny", "-", "a small number").def(1.0 / 3.0 * 1e-9).less(2 * kPi);
+        return s;
+    }();
+    const Record r = Record::parseText("{}\n", "p.yaml", s);
+    EXPECT_EQ(r.real("slope"), 2 * kPi);
+    EXPECT_EQ(r.real("tiny"), 1.0 / 3.0 * 1e-9);
+    const std::string md = schema::toMarkdown({&s}, "P");
+    EXPECT_NE(md.find("`6.283185307179586`"), std::string::npos) << md;
+    EXPECT_NE(md.find("< 6.283185307179586"), std::string::npos) << md;  // ranges too
+    EXPECT_EQ(md.find("6.28319 "), std::string::npos) << md;
+    EXPECT_NE(schema::toText({&s}).find("6.283185307179586"), std::string::npos);
+}

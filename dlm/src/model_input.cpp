@@ -180,11 +180,13 @@ void addModelKeys(Schema& s) {
     s.objects("splines", splineSchema(), "kind dlm: splines from the structural grids to the boxes");
     s.matrix("grids", "-, m (SI) | -, mm", 0, 4,
              "kind dlm, inline structure: the structural grids of the splines, one row [id, x, y, z] each, aerodynamic frame "
-             "(x downstream, z up)");
+             "(x downstream, z up)")
+        .unitParts(schema::UnitParts::FirstColumn);
     s.text("grids_file", "File with `grids` instead (CSV rows id, x, y, z or FILE.h5:/dataset)");
     s.matrix("grid_modes", "m, rad (SI) | mm, rad", 0, 0,
              "kind dlm, inline structure: modal motion of the grids, 6 rows per grid in the order of `grids` (T1 T2 T3 R1 "
-             "R2 R3: translations and rotation vector, aerodynamic frame), one column per mode (6 n_grid x n)");
+             "R2 R3: translations and rotation vector, aerodynamic frame), one column per mode (6 n_grid x n)")
+        .unitParts(schema::UnitParts::RowsOfThree);
     s.text("grid_modes_file", "File with `grid_modes` instead (CSV or FILE.h5:/dataset)");
     s.objects("slipstreams", slipstreamSchema(), "kind dlm or theodorsen_strips: propeller slipstreams (factor w_kk on the boxes / strips inside)");
     s.text("cache", "kind dlm: HDF5 cache of the Q(k) table, relative to this file (reused while geometry, modes, Mach and "

@@ -15,6 +15,7 @@
 
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -142,7 +143,8 @@ const Schema& attachmentSchema() {
             .req();
         s.matrix("hub_modes", "m, rad (SI) | mm, rad", 6, 0,
                  "6 x n modal displacements of the hub node, rows [x, y, z, phi, theta, psi] in the node's axes, one column "
-                 "per mode");
+                 "per mode")
+            .unitParts(schema::UnitParts::RowsOfThree);
         s.text("hub_modes_file", "File with the 6 x n hub modes instead of `hub_modes`");
         s.matrix("node_axes", "-", 3, 3,
                  "Orientation of the node's axes relative to frame P: columns = the node's x, y, z axes expressed in P "
@@ -215,7 +217,13 @@ const Schema& attachmentSchema() {
         s.real("added_polar_inertia", "kg m^2", "I_p,add: rotating inertia not in the propeller model, added as a gyroscopic "
                                                "matrix (thesis §3.1.1)")
             .def(0.0).nonNegative();
-        s.real("omega", "rad/s", "Rotor speed for added_polar_inertia when the model gives none (model none)").positive();
+        s.real("omega", "rad/s",
+               "Rotor speed Omega of this propeller (SI in every file): model hr evaluates the Houbolt-Reed matrices, the "
+               "rotor's and added_polar_inertia's gyroscopic terms at it instead of the propeller file's Omega; model none "
+               "needs it for added_polar_inertia; models tm and hr_derivatives were identified / given at their own Omega "
+               "(the TM file's omega_rad_s, derivatives.omega), which it must equal (relative 1e-9): they cannot be "
+               "re-evaluated at another rotor speed")
+            .positive();
         return s;
     }();
     return s;
@@ -225,8 +233,8 @@ const Schema& qTableRowSchema() {
     static const Schema s = [] {
         Schema s("aero table row", "Generalised aerodynamic forces Q(k) at one reduced frequency: F = q_inf Q q.");
         s.real("k", "-", "Reduced frequency k = omega b / V (b = ref_length)").req().nonNegative();
-        s.matrix("re", "N m / Pa (SI)", 0, 0, "Real part of Q (n x n)");
-        s.matrix("im", "N m / Pa (SI)", 0, 0, "Imaginary part of Q (n x n)");
+        s.matrix("re", "N m/Pa (SI) | N mm/MPa", 0, 0, "Real part of Q (n x n)");
+        s.matrix("im", "N m/Pa (SI) | N mm/MPa", 0, 0, "Imaginary part of Q (n x n)");
         s.text("re_file", "File with the real part instead of `re`");
         s.text("im_file", "File with the imaginary part instead of `im`");
         return s;
@@ -239,11 +247,11 @@ const Schema& stripSchema() {
         Schema s("aero strip",
                  "A strip of a lifting surface as a Theodorsen typical section (NACA Rep. 496): plunge h positive down, "
                  "pitch alpha nose up about the elastic axis.");
-        s.real("span", "m", "Width of the strip").req().positive();
-        s.real("chord", "m", "Chord (semichord b = chord / 2)").req().positive();
+        s.real("span", "m (SI) | mm", "Width of the strip").req().positive();
+        s.real("chord", "m (SI) | mm", "Chord (semichord b = chord / 2)").req().positive();
         s.real("elastic_axis", "-", "Elastic-axis position a: a b aft of mid-chord (a = -1 leading edge, +1 trailing edge)")
             .def(0.0).atLeast(-1).atMost(1);
-        s.reals("plunge", "m", "Modal plunge h at the strip's elastic axis, one value per mode").req();
+        s.reals("plunge", "m (SI) | mm", "Modal plunge h at the strip's elastic axis, one value per mode").req();
         s.reals("pitch", "rad", "Modal pitch alpha at the strip, one value per mode").req();
         s.reals("centre", "m (SI) | mm", "Centre [x, y, z] of the strip on its elastic axis (aerodynamic frame); needed by "
                                          "aero.slipstreams, which scale the forces of the strips inside by w_kk")
@@ -274,7 +282,7 @@ const Schema& airframeAeroSchema() {
 const Schema& flutterSettingsSchema() {
     static const Schema s = [] {
         Schema s("flutter settings", "Default settings of `whirl flutter` / `whirl map` (the command line overrides them).");
-        s.real("rho", "kg/m^3", "Air density (airframe aerodynamics and Houbolt-Reed propellers); default 1.255 kg/m^3: the thesis' sea-level value (§3.1.3), not ISA's 1.225").def(1.255).positive();
+        s.real("rho", "kg/m^3", "Air density (airframe aerodynamics and Houbolt-Reed propellers); default 1.255 kg/m^3: the thesis' sea-level value (§3.1.3), not ISA's 1.225; HR propellers: a propeller file's operating.rho must equal it unless flutter.rho is given").def(kThesisSeaLevelRho_kg_m3).positive();
         s.real("v_min", "m/s", "First airspeed").def(0.0).nonNegative();
         s.real("v_max", "m/s", "Last airspeed").def(200.0).positive();
         s.integer("n_speeds", "Number of equally spaced airspeeds").def(121.0).atLeast(2).atMost(100000);
@@ -295,8 +303,9 @@ const Schema& modalFileSchema() {
         s.text("name", "Short name of the model").req();
         s.text("description", "Free text: origin, reference").def("");
         s.choice("units", {"SI", "t-mm-s"},
-                 "Unit system of `structure`, `hub_modes`, `aero` (t-mm-s: M, K, D scale by 1e-3 to SI, translations by "
-                 "1e-3, Q by 1e-9); rho and speeds are always SI")
+                 "Unit system of the keys whose unit reads `U (SI) | U'` (U in SI files, U' in t-mm-s files: the structure's "
+                 "matrices, hub modes, airframe aerodynamics; t-mm-s: M, K, D scale by 1e-3 to SI, lengths by 1e-3, Q by "
+                 "1e-9); every other key is SI in both (rho, speeds, rotor speed, polar inertias, derivative sets)")
             .def("SI");
         s.object("structure", structureSchema(), "Generalised structural matrices").req();
         s.objects("propellers", attachmentSchema(), "Propeller attachments");
@@ -588,6 +597,42 @@ std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& inf
 
 }  // namespace
 
+namespace {
+// The attachment keys that take effect with some propeller models only: given with another model they would be
+// accepted without effect, so they are errors. (omega is checked per model: see the attachment loop.)
+struct KeyOfModels {
+    const char* key;
+    std::vector<std::string> models;
+};
+const std::vector<KeyOfModels>& keysOfModels() {
+    static const std::vector<KeyOfModels> k = {
+        {"propeller_file", {"hr"}},
+        {"lift_lag", {"hr"}},
+        {"rotor_inertia", {"hr"}},
+        {"derivatives", {"hr_derivatives"}},
+        {"transform", {"hr_derivatives"}},  // model hr is derived in frame P directly
+        {"mirror", {"hr", "tm"}},
+        {"tm_file", {"tm"}},
+        {"tm_frame", {"tm"}},
+        {"tm_units", {"tm"}},
+        {"tm_low_speed", {"tm"}},
+        {"v_extrapolation", {"tm"}},
+        {"structure_carries_propeller_mass", {"tm"}},  // checked against the TM file's mass_removed
+        {"allow_rho_mismatch", {"tm"}},
+        {"frequency_extrapolation", {"tm"}},
+        {"mask", {"tm"}},
+        {"steady_loads", {"tm"}},  // the steady loads come from the TM file's trim
+    };
+    return k;
+}
+void checkKeysOfModel(const Record& a, const std::string& model) {
+    for (const auto& k : keysOfModels()) {
+        if (!a.has(k.key) || std::find(k.models.begin(), k.models.end(), model) != k.models.end()) continue;
+        a.fail(k.key, fmt::format("used only with model {}; not used by model {} (remove it)", fmt::join(k.models, " or "), model));
+    }
+}
+}  // namespace
+
 ModalModelFile loadModalModelFile(const std::string& path, const PropellerFileResolver& resolver) {
     return parseModalModelText(schema::readTextFile(path), path, resolver);
 }
@@ -628,6 +673,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
     // ---- flutter settings ----
     const Record fl = r.object("flutter");
     out.rho = fl.real("rho");
+    const bool flutterRhoGiven = fl.has("rho");
     out.method = fl.text("method") == "pk" ? Method::PK : Method::GMethod;
     out.line_speeds = fl.line();
     {
@@ -728,9 +774,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
         info.key = a.path("");
         info.added_polar_inertia = a.real("added_polar_inertia");
         if (!nas && a.has("grid")) a.fail("grid", "used only with a NASTRAN structure (structure.format: nastran)");
-        if (!a.boolean("structure_carries_propeller_mass") && info.model != "tm")
-            a.fail("structure_carries_propeller_mass", "is checked against a TM file's mass_removed; used only with model tm");
-        if (a.has("allow_rho_mismatch") && info.model != "tm") a.fail("allow_rho_mismatch", "used only with model tm");
+        checkKeysOfModel(a, info.model);
         // hub modes in the node's axes (SI: m, rad), then in P
         MatXd phi = nas ? MatXd(nastranHubModes[ip]) : matrixOrFile(a, "hub_modes", true, 6, n);
         if (!nas) phi.topRows(3) *= lFactor;
@@ -748,12 +792,21 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
                                 (info.model == "hr_derivatives" && std::string(k) == "derivatives") ||
                                 (info.model == "tm" && std::string(k) == "tm_file");
             if (wanted && !a.has(k)) a.fail(k, fmt::format("required for model {}", info.model));
-            if (!wanted && a.has(k)) a.fail(k, fmt::format("not used by model {}", info.model));
         }
         RotationSense sense = a.has("rotation") ? senseOf(a.text("rotation")) : RotationSense::MinusX;
-        if (a.has("mirror") && info.model != "hr" && info.model != "tm")
-            a.fail("mirror", fmt::format("mirrors a propeller or TM file (models hr, tm), not used by model {}", info.model));
         double omega = a.has("omega") ? a.real("omega") : 0.0;
+        // a TM or a derivative set holds for the rotor speed it was made at: the attachment's omega must be that one
+        auto sameOmega = [&](double own, const std::string& what) {
+            if (!a.has("omega")) return;
+            const double stated = a.real("omega");
+            if (std::abs(stated - own) > 1e-9 * own)
+                a.fail("omega",
+                       fmt::format("{} holds for Omega = {} rad/s and cannot be re-evaluated at another rotor speed (make it at "
+                                   "{} rad/s, or drop omega)",
+                                   what, own, stated),
+                       fmt::format("{}", stated));
+            info.checks.push_back(fmt::format("omega: {} rad/s = the attachment's omega", own));
+        };
         std::shared_ptr<const PropellerModel> model, steady;
         const Mat4d T = transformOf(a.text("transform"));
         if (info.model == "hr") {
@@ -774,14 +827,28 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
                        fmt::format("the propeller file rotates {} (for the counter-rotating propeller set mirror: true)", toString(p.sense)),
                        a.text("rotation"));
             }
+            // the flutter density when the model file states one; its default never shadows the propeller file's
+            if (!flutterRhoGiven && std::abs(p.rho - out.rho) > 1e-9 * out.rho)
+                a.fail("propeller_file",
+                       fmt::format("the propeller file's operating.rho = {} kg/m^3 differs from flutter.rho = {} kg/m^3, which this "
+                                   "file does not state (its default): state flutter.rho",
+                                   p.rho, out.rho),
+                       req.path);
+            info.checks.push_back(std::abs(p.rho - out.rho) > 1e-9 * out.rho
+                                      ? fmt::format("rho: flutter.rho = {} kg/m^3 (the propeller file's operating.rho {} kg/m^3 not used)",
+                                                    out.rho, p.rho)
+                                      : fmt::format("rho: {} kg/m^3 = the propeller file's operating.rho", out.rho));
             p.rho = out.rho;
             p.lift_lag = liftLagFromString(a.text("lift_lag"));
             if (!a.boolean("rotor_inertia")) p.polar_inertia = 0.0;
             sense = p.sense;
+            if (a.has("omega")) {  // Houbolt-Reed strip theory at the stated rotor speed (the blade geometry is the file's)
+                info.checks.push_back(fmt::format("omega: {} rad/s of the attachment (the propeller file's Omega {} rad/s not used)",
+                                                  omega, p.omega_rot));
+                p.omega_rot = omega;
+            }
             omega = p.omega_rot;
             info.source = req.path;
-            if (a.text("transform") != "none")
-                a.fail("transform", "model hr is derived in frame P directly; transforms apply to derivative sets (model hr_derivatives)");
             try {
                 model = std::make_shared<HouboltReedPropeller>(p);
             } catch (const InputError&) {
@@ -816,12 +883,12 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
                 set.sets.push_back(readCoefficients(d, axi));
             }
             set.label = fmt::format("HR derivatives ({})", a.path("derivatives"));
+            sameOmega(set.omega_rot, fmt::format("the derivative set {}", a.path("derivatives")));
             omega = set.omega_rot;
             model = std::make_shared<DerivativeHrPropeller>(set);
         } else if (info.model == "tm") {
-            model = loadTm(a, info, sense, omega, out.rho, steady);
-        } else if (a.has("steady_loads") && a.text("steady_loads") != "none") {
-            a.fail("steady_loads", "used only with model tm (the steady loads come from the TM file's trim)");
+            model = loadTm(a, info, sense, omega, out.rho, steady);  // omega: the TM file's
+            sameOmega(omega, fmt::format("the TM file {} (omega_rad_s)", info.source));
         }
         if (info.added_polar_inertia > 0.0 && !(omega > 0.0))
             a.fail("omega", "added_polar_inertia needs the rotor speed (give omega)");

@@ -116,7 +116,7 @@ const Schema& operatingSchema() {
     static const Schema s = [] {
         Schema s("operating", "Operating conditions and trim-law parameters (thesis §3.1.3).");
         s.real("v_dive", "m/s", "Dive speed V_D; speed ranges are given in multiples of it").def(142.0).positive();
-        s.real("rho", "kg/m^3", "Air density; default 1.255 kg/m^3: the thesis' sea-level value (§3.1.3), not ISA's 1.225").def(1.255).positive();
+        s.real("rho", "kg/m^3", "Air density; default 1.255 kg/m^3: the thesis' sea-level value (§3.1.3), not ISA's 1.225").def(kThesisSeaLevelRho_kg_m3).positive();
         s.real("p_max", "W", "Maximum shaft power of the power trim").def(500e3).positive();
         s.real("power_ramp_fraction", "-", "Power at power_ramp_v0 as a fraction of p_max").def(0.2).positive().atMost(1);
         s.real("power_ramp_v0", "-", "Start of the linear power ramp, x V_D").def(0.2).nonNegative();

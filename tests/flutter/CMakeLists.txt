@@ -7,6 +7,7 @@ add_executable(test_flutter
   test_propeller.cpp
   test_bad_input.cpp
   test_model_file.cpp
+  test_model_units.cpp
   test_stability_map.cpp
   test_solver_trust.cpp
   test_nastran_model.cpp

@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -453,4 +454,108 @@ TEST(ModalFileBadInput, PropellerKeysMustFitTheModel) {
     expectInputError("m.yaml", t, 11, "propellers[0].tm_file", "not used by model none");
     t = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n" + kHub2;
     expectInputError("m.yaml", t, 11, "propellers[0].propeller_file", "no resolver", nullptr);
+}
+
+// Review: an attachment's `omega: 84.15` gave the same result as 168.3 (TM and HR): the key was accepted and
+// ignored. Model hr evaluates Houbolt-Reed strip theory at the stated rotor speed (its derivatives depend on
+// mu = V / (Omega R), thesis Eq. 2.16-2.19; the gyroscopic terms on Omega): the matrices equal those of the HR
+// propeller built at that Omega. A TM or a derivative set holds for its own Omega: another omega is an error
+// naming file, line and key; the same omega is accepted and recorded.
+TEST(ModalFile, AttachmentOmegaIsHonouredOrRefused) {
+    const std::string head = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n";
+    const ModalModelFile a = parseModalModelText(head + "    omega: 84.15\n" + kHub2, "m.yaml", testResolver());
+    const ModalModelFile b = parseModalModelText(head + kHub2, "m.yaml", testResolver());
+    const auto* ha = dynamic_cast<const HouboltReedPropeller*>(a.model.propellers.at(0).model.get());
+    const auto* hb = dynamic_cast<const HouboltReedPropeller*>(b.model.propellers.at(0).model.get());
+    ASSERT_NE(ha, nullptr);
+    ASSERT_NE(hb, nullptr);
+    EXPECT_EQ(ha->params().omega_rot, 84.15);
+    EXPECT_EQ(hb->params().omega_rot, testParams().omega_rot);
+    HouboltReedParams p = testParams();
+    p.omega_rot = 84.15;
+    p.rho = a.rho;
+    const HouboltReedPropeller ref(p);
+    for (double V : {60.0, 142.0}) {
+        EXPECT_LT((ha->stiffness(V) - ref.stiffness(V)).norm(), 1e-12 * ref.stiffness(V).norm()) << V;
+        EXPECT_LT((ha->damping(V) - ref.damping(V)).norm(), 1e-12 * ref.damping(V).norm()) << V;
+        EXPECT_GT((ha->stiffness(V) - hb->stiffness(V)).norm(), 1e-3 * hb->stiffness(V).norm()) << V;
+    }
+    EXPECT_LT((ha->gyroscopic() - ref.gyroscopic()).norm(), 1e-12 * ref.gyroscopic().norm());
+    EXPECT_TRUE(std::any_of(a.propellers[0].checks.begin(), a.propellers[0].checks.end(),
+                            [](const std::string& c) { return c.rfind("omega: 84.15 rad/s of the attachment", 0) == 0; }));
+    // a TM identified at 168.3 rad/s cannot be re-evaluated at 84.15
+    const std::string tm = writeTm("omega.h5", "P", "SI", "minus_x");
+    const std::string path = (tmpDir() / "omega.yaml").string();
+    expectInputError(path, tmModel(tm, "    omega: 84.15\n"), 12, "propellers[0].omega", "cannot be re-evaluated at another rotor speed");
+    const ModalModelFile same = parseModalModelText(tmModel(tm, "    omega: 168.3\n"), path, nullptr);
+    EXPECT_TRUE(std::any_of(same.propellers[0].checks.begin(), same.propellers[0].checks.end(),
+                            [](const std::string& c) { return c == "omega: 168.3 rad/s = the attachment's omega"; }));
+    // a derivative set holds for derivatives.omega
+    const std::string d = std::string(kStructure2) + "propellers:\n  - name: d\n    model: hr_derivatives\n" +
+                          "    derivatives: {radius: 1.25, omega: 168.3, Cz_theta: -0.4}\n";
+    expectInputError("m.yaml", d + "    omega: 84.15\n" + kHub2, 12, "propellers[0].omega", "derivative set propellers[0].derivatives");
+    EXPECT_NO_THROW(parseModalModelText(d + "    omega: 168.3\n" + kHub2, "m.yaml", nullptr));
+}
+
+// Review audit of "accepted but without effect": the attachment keys of one propeller model given with another
+// (lift_lag with a TM, mask with HR, ...) were accepted and ignored. Each is an error naming file, line and key.
+TEST(ModalFileBadInput, KeysOfAnotherPropellerModelAreRefused) {
+    const std::string tm = writeTm("keys.h5", "P", "SI", "minus_x");
+    const std::string path = (tmpDir() / "keys.yaml").string();
+    const std::string hr = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n";
+    const std::string hrd = std::string(kStructure2) + "propellers:\n  - name: d\n    model: hr_derivatives\n" +
+                            "    derivatives: {radius: 1.25, omega: 168.3, Cz_theta: -0.4}\n";
+    const std::string none = std::string(kStructure2) + "propellers:\n  - name: g\n    model: none\n    added_polar_inertia: 3\n";
+    struct Case {
+        std::string head, line, key, models;
+    };
+    const std::vector<Case> cases = {
+        {hr, "    mask: mask1\n", "mask", "tm"},
+        {hr, "    tm_low_speed: quadratic\n", "tm_low_speed", "tm"},
+        {hr, "    v_extrapolation: true\n", "v_extrapolation", "tm"},
+        {hr, "    frequency_extrapolation: true\n", "frequency_extrapolation", "tm"},
+        {hr, "    tm_units: SI\n", "tm_units", "tm"},
+        {hr, "    tm_frame: P\n", "tm_frame", "tm"},
+        {hr, "    steady_loads: gimbal_pitch_yaw\n", "steady_loads", "tm"},
+        {hr, "    allow_rho_mismatch: true\n", "allow_rho_mismatch", "tm"},
+        {hr, "    transform: T_XY\n", "transform", "hr_derivatives"},
+        {hrd, "    lift_lag: none\n", "lift_lag", "hr"},
+        {hrd, "    rotor_inertia: false\n", "rotor_inertia", "hr"},
+        {hrd, "    steady_loads: none\n", "steady_loads", "tm"},
+        {none, "    mask: none\n", "mask", "tm"},
+        {none, "    omega: 5\n    transform: T_FD\n", "transform", "hr_derivatives"},
+    };
+    for (const Case& c : cases) {
+        const int line = 12 + static_cast<int>(std::count(c.line.begin(), c.line.end(), '\n')) - 1;  // the last line added
+        expectInputError(path, c.head + c.line + kHub2, line, "propellers[0]." + c.key, "used only with model " + c.models);
+    }
+    // TM attachments (the extra line comes before the hub modes, after tm_file)
+    for (const char* extra : {"    lift_lag: per_strip\n", "    rotor_inertia: false\n", "    transform: T_Omega\n"}) {
+        const std::string key = std::string(extra).substr(4, std::string(extra).find(':') - 4);
+        expectInputError(path, tmModel(tm, extra), 12, "propellers[0]." + key, "not used by model tm");
+    }
+}
+
+// Review: a default density must not shadow a file's value. A propeller file's operating.rho that differs from a
+// flutter.rho the model file does not state (its default 1.255) is an error; a stated flutter.rho is the flutter
+// density of the HR propeller, recorded in the checks.
+TEST(ModalFile, HrDensityIsStatedOrThePropellerFiles) {
+    const PropellerFileResolver isa = [](const HrFromPropellerFile&) {
+        HouboltReedParams p = testParams();
+        p.rho = 1.225;  // the propeller file's operating.rho
+        return p;
+    };
+    const std::string head = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n" + kHub2;
+    expectInputError("m.yaml", head, 11, "propellers[0].propeller_file", "operating.rho = 1.225 kg/m^3 differs from flutter.rho = 1.255", isa);
+    const ModalModelFile a = parseModalModelText(head + "flutter:\n  rho: 1.225\n", "m.yaml", isa);
+    const auto* ha = dynamic_cast<const HouboltReedPropeller*>(a.model.propellers.at(0).model.get());
+    ASSERT_NE(ha, nullptr);
+    EXPECT_EQ(ha->params().rho, 1.225);
+    EXPECT_TRUE(std::any_of(a.propellers[0].checks.begin(), a.propellers[0].checks.end(),
+                            [](const std::string& c) { return c == "rho: 1.225 kg/m^3 = the propeller file's operating.rho"; }));
+    const ModalModelFile b = parseModalModelText(head + "flutter:\n  rho: 0.9\n", "m.yaml", isa);
+    EXPECT_EQ(dynamic_cast<const HouboltReedPropeller*>(b.model.propellers.at(0).model.get())->params().rho, 0.9);
+    EXPECT_TRUE(std::any_of(b.propellers[0].checks.begin(), b.propellers[0].checks.end(), [](const std::string& c) {
+        return c == "rho: flutter.rho = 0.9 kg/m^3 (the propeller file's operating.rho 1.225 kg/m^3 not used)";
+    }));
 }

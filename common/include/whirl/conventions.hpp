@@ -16,6 +16,10 @@ inline constexpr const char* kUnitSystem = "SI (kg, m, s, N, rad)";
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegToRad = kPi / 180.0;
 inline constexpr double kRadToDeg = 180.0 / kPi;
+// Sea-level air density of the thesis (§3.1.3, Table 3.3 operating conditions: 1.255 kg/m^3, not ISA's
+// 1.225): the one default of an air density a file leaves out (a propeller file's operating.rho, a modal
+// file's flutter.rho); commands without a file of their own take the file's value, never this one.
+inline constexpr double kThesisSeaLevelRho_kg_m3 = 1.255;
 
 // ---------------------------------------------------------------------------------------------
 // Propeller frame P (non-rotating): origin at the hub centre on the propeller axis;

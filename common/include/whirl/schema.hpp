@@ -17,6 +17,21 @@ namespace whirl::schema {
 enum class Type { Real, Integer, Boolean, String, Choice, RealList, RealMatrix, Object, ObjectList };
 const char* toString(Type t);
 
+// Units of a key (Key::unit). Either one unit, the same in every file ("m", "kg m^2", "rad/s", "-"), or
+// "U_SI (SI) | U_tmm" (or "U_SI (SI) | U_tmm (t-mm-s)"): the value follows the unit system of its file (a modal
+// file's `units: SI | t-mm-s`), e.g. "m (SI) | mm". A key whose elements have different units lists one unit per part, e.g. the hub
+// modes "m, rad (SI) | mm, rad"; Key::parts says which elements each part applies to.
+// Unit texts are products of symbols (- m mm kg t s N Pa MPa rad deg Hz W) separated by blanks, each with
+// an optional integer power (^2, ^-1), and at most one '/' before the denominator: "kg m^2", "N m/Pa".
+enum class UnitParts {
+    One,          // one unit for every element
+    RowsOfThree,  // rows 0-2 part 0, rows 3-5 part 1, and so on every 6 rows ([x y z phi theta psi] per node)
+    FirstColumn,  // column 0 part 0 (an ID), the other columns part 1
+};
+// Factor from `unit` to SI ("mm" -> 1e-3, "t mm^2" -> 1e-3, "N mm/MPa" -> 1e-9, "deg" -> pi/180, "-" -> 1).
+// Throws std::logic_error for a text that is not a unit of the form above.
+double unitToSi(const std::string& unit);
+
 class Schema;
 
 struct Key {
@@ -32,6 +47,7 @@ struct Key {
     std::vector<std::string> choices;          // Type::Choice
     int rows = 0, cols = 0;                    // RealList length (rows) / RealMatrix size; 0 = any
     const Schema* sub = nullptr;               // Object / ObjectList
+    UnitParts parts = UnitParts::One;          // which elements each part of a multi-part unit applies to
 
     // fluent setters used by the declarations
     Key& req() { required = true; return *this; }
@@ -48,7 +64,19 @@ struct Key {
     Key& size(int n) { rows = n; return *this; }
     Key& size(int r, int c) { rows = r; cols = c; return *this; }
     Key& si(double f) { to_si = f; return *this; }
+    Key& unitParts(UnitParts p) { parts = p; return *this; }
     std::string rangeText() const;  // e.g. "> 0", "[0, 1)"
+
+    // true when the unit reads "U_SI (SI) | U_tmm": the value is in the unit system of its file
+    bool followsUnitSystem() const;
+    // The unit of part `part` in a file of unit system `system` ("SI" | "t-mm-s"); a unit that does not follow
+    // the unit system is the same in both.
+    std::string unitIn(const std::string& system, std::size_t part = 0) const;
+    std::size_t unitPartCount() const;
+    // The part (see UnitParts) of element (row, col) of a list (row = index) or matrix.
+    std::size_t unitPartOf(std::size_t row, std::size_t col) const;
+    // Factor from the file's value of element (row, col) to SI in a file of unit system `system`.
+    double toSiIn(const std::string& system, std::size_t row = 0, std::size_t col = 0) const;
 };
 
 class Schema {

@@ -78,7 +78,7 @@ struct ModalModelFile {
     // aero kind dlm: lattice, splines, grids, box modes, Q(k) and its cache (whirl_dlm, dlm/include/whirl/dlm/model_input.hpp)
     std::shared_ptr<const dlm::ModelAero> dlm;
     // flutter settings (the command line may override them)
-    double rho = 1.225;
+    double rho = kThesisSeaLevelRho_kg_m3;  // flutter.rho
     std::vector<double> speeds;  // from flutter.v_min / v_max / n_speeds
     Method method = Method::GMethod;
     int line_speeds = 0;  // line of the flutter section (for errors about speeds)

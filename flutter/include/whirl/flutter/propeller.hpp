@@ -77,7 +77,7 @@ struct HouboltReedParams {
     std::vector<double> r;            // radial stations [m], increasing, within (0, R]; integrated by trapezoid
     std::vector<double> chord;        // chord at each station [m]
     double omega_rot = 0.0;           // rotor speed Omega [rad/s] (> 0)
-    double rho = 1.225;               // air density [kg/m^3]
+    double rho = kThesisSeaLevelRho_kg_m3;  // air density [kg/m^3] (the loaders set the file's)
     double lift_slope = 2.0 * kPi;    // per rad
     LiftLag lift_lag = LiftLag::At075R;  // Theodorsen C(k) at 1/rev: one at 0.75 R (classical HR), per strip, none
     RotationSense sense = RotationSense::MinusX;
@@ -135,7 +135,7 @@ void hrMatricesFromDerivatives(const HrDerivatives& d, double V, double rho, dou
 struct HrDerivativeSet {
     double radius = 0.0;     // R of the normalisation [m]
     double omega_rot = 0.0;  // rotor speed [rad/s] (advance ratio, gyroscopic term)
-    double rho = 1.225;
+    double rho = kThesisSeaLevelRho_kg_m3;  // [kg/m^3] (the loaders set the file's)
     RotationSense sense = RotationSense::MinusX;
     double polar_inertia = 0.0;
     Mat4d transform = Mat4d::Ones();  // applied element-wise to the [y,z,theta,psi] blocks of K and D
