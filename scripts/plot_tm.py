@@ -137,8 +137,8 @@ def read_tm(path):
                 ver = float(f.attrs.get("format_version", float("nan")))
             except (TypeError, ValueError):
                 ver = float("nan")
-            if ver != 1.0:
-                rule(f"format_version {f.attrs.get('format_version', '(missing)')} is not supported (reads version 1)")
+            if ver not in (1.0, 2.0):
+                rule(f"format_version {f.attrs.get('format_version', '(missing)')} is not supported (reads versions 1 and 2)")
             for name in ("V", "freq", "H_re", "H_im"):
                 if name not in f or not isinstance(f[name], h5py.Dataset):
                     rule(f"no dataset /{name}")

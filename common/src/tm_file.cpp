@@ -98,52 +98,38 @@ void TransferMatrixSet::validateAttributes(const std::string& who) const {
 
 namespace {
 
-class Fnv1a {
+// The bytes a checksum covers, hashed with the one FNV-1a helper of Whirl (hashText, io.hpp): doubles as
+// stored (native = little-endian on every Debian target), a text with its length first.
+class ChecksumBytes {
 public:
-    void bytes(const void* p, std::size_t n) {
-        const auto* b = static_cast<const unsigned char*>(p);
-        for (std::size_t k = 0; k < n; ++k) {
-            h_ ^= b[k];
-            h_ *= 1099511628211ull;
-        }
-    }
-    void num(double v) { bytes(&v, sizeof v); }
+    void num(double v) { bytes_.append(reinterpret_cast<const char*>(&v), sizeof v); }
     void text(const std::string& s) {
         num(static_cast<double>(s.size()));
-        bytes(s.data(), s.size());
+        bytes_ += s;
     }
-    std::string hex() const { return fmt::format("{:016x}", h_); }
+    std::string hex() const { return hashText(bytes_); }
 
 private:
-    std::uint64_t h_ = 1469598103934665603ull;
+    std::string bytes_;
 };
 
 std::string checksum(const std::vector<std::complex<double>>& H) {
-    // FNV-1a over the bytes of H_re then H_im as stored (little-endian doubles on every Debian target)
-    std::uint64_t h = 1469598103934665603ull;
-    auto feed = [&](double v) {
-        unsigned char b[sizeof(double)];
-        std::memcpy(b, &v, sizeof v);
-        for (unsigned char c : b) {
-            h ^= c;
-            h *= 1099511628211ull;
-        }
-    };
-    for (const auto& z : H) feed(z.real());
-    for (const auto& z : H) feed(z.imag());
-    return fmt::format("{:016x}", h);
+    // the bytes of H_re then H_im as stored
+    ChecksumBytes f;
+    for (const auto& z : H) f.num(z.real());
+    for (const auto& z : H) f.num(z.imag());
+    return f.hex();
 }
 
-// FNV-1a over the trim datasets (each with its length, so an empty one is distinct)
+// over the trim datasets (each with its length, so an empty one is distinct)
 std::string trimChecksum(const TransferMatrixSet& t) {
-    Fnv1a f;
+    ChecksumBytes f;
     for (const std::vector<double>* v : {&t.trim_pitch_075, &t.trim_thrust, &t.trim_torque, &t.trim_power, &t.trim_converged}) {
         f.num(static_cast<double>(v->size()));
         for (double x : *v) f.num(x);
     }
     return f.hex();
 }
-
 
 // RAII handle for HDF5 ids.
 struct Hid {
@@ -394,7 +380,7 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
         w.str("model_hash", tm.model_hash);
         w.str("whirl_version", tm.whirl_version);
         w.str("H_checksum", checksum(tm.H));
-        w.str("checksum", dataChecksum(tm));
+        w.str("checksum", dataChecksum(tm, kFormatVersion));
         w.str("trim_checksum", trimChecksum(tm));
         if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw Error(fmt::format("{}: flush failed", tmp));
     } catch (...) {
@@ -409,9 +395,9 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
 
 std::string hChecksum(const std::vector<std::complex<double>>& H) { return checksum(H); }
 
-std::string dataChecksum(const TransferMatrixSet& t) {
+std::string dataChecksum(const TransferMatrixSet& t, int format_version) {
     // native doubles: little-endian on every Debian target, as H_checksum
-    Fnv1a f;
+    ChecksumBytes f;
     for (double v : t.V) f.num(v);
     for (double v : t.freq) f.num(v);
     for (const auto& z : t.H) f.num(z.real());
@@ -424,6 +410,11 @@ std::string dataChecksum(const TransferMatrixSet& t) {
     f.text(t.units);
     f.text(t.rotation);
     f.text(t.mask);
+    if (format_version >= 2) {  // what H means: the DOF and load order and the load sign
+        f.text(t.dof_order);
+        f.text(t.load_order);
+        f.text(t.load_sign);
+    }
     return f.hex();
 }
 
@@ -448,8 +439,10 @@ TransferMatrixSet readTmFile(const std::string& path) {
     if (!r.hasAttr("format") || r.str("format") != kFormat)
         r.fail(fmt::format("no attribute format = \"{}\" (the file was not written by Whirl)", kFormat));
     const double ver = r.num("format_version");
-    if (ver != kFormatVersion)
-        r.fail(fmt::format("format_version {} is not supported by Whirl {} (reads version {})", ver, whirl::version(), kFormatVersion));
+    if (ver != kFormatVersion && ver != 1.0)
+        r.fail(fmt::format("format_version {} is not supported by Whirl {} (reads versions 1 and {})", ver, whirl::version(),
+                           kFormatVersion));
+    const int version = static_cast<int>(ver);
     TransferMatrixSet tm;
     tm.V = r.dataset(file, "V", {});
     tm.freq = r.dataset(file, "freq", {});
@@ -511,13 +504,22 @@ TransferMatrixSet readTmFile(const std::string& path) {
     tm.model_hash = r.str("model_hash");
     tm.whirl_version = r.str("whirl_version");
     if (checksum(tm.H) != r.str("H_checksum")) r.fail("H_checksum does not match H_re/H_im (the data were altered or corrupted)");
+    // format 2 carries its whole protection: a file without it was altered (format 1 files written before the
+    // checksum and trim_checksum attributes existed keep them optional, and checksum_scope says "H")
+    if (version >= 2)
+        for (const char* a : {"checksum", "trim_checksum"})
+            if (!r.hasAttr(a))
+                r.fail(fmt::format("attribute '{}' is missing: a format-{} file carries it (its protection was removed, or the file "
+                                   "was not written by Whirl)",
+                                   a, version));
     if (r.hasAttr("checksum")) {
-        if (dataChecksum(tm) != r.str("checksum"))
-            r.fail("checksum does not match the data and attributes it covers (V, freq, H, rho_kg_m3, omega_rad_s, mass_removed, "
-                   "gyroscopic_included, frame, units, rotation, mask): the file was altered or corrupted");
+        if (dataChecksum(tm, version) != r.str("checksum"))
+            r.fail(fmt::format("checksum does not match the data and attributes it covers (V, freq, H, rho_kg_m3, omega_rad_s, "
+                               "mass_removed, gyroscopic_included, frame, units, rotation, mask{}): the file was altered or corrupted",
+                               version >= 2 ? ", dof_order, load_order, load_sign" : ""));
         tm.checksum_scope = "all";
     } else {
-        tm.checksum_scope = "H";  // written before the `checksum` attribute: only H is protected
+        tm.checksum_scope = "H";  // format 1, written before the `checksum` attribute: only H is protected
     }
     if (r.hasAttr("trim_checksum")) {
         if (trimChecksum(tm) != r.str("trim_checksum"))

@@ -96,19 +96,40 @@ void appendMatrix(std::string& s, const Eigen::MatrixXd& m) {
 }
 
 // Part of the cache key: bump it whenever the DLM or the spline code changes its results, so that caches of
-// the previous code are recomputed.
-constexpr const char* kCacheFormat = "whirl-dlm-q 1";
+// the previous code are recomputed. 2: the cache carries a checksum of its data.
+constexpr const char* kCacheFormat = "whirl-dlm-q 2";
 
-// Q(k) of the cache when its key matches; empty otherwise (absent, foreign or unreadable file, other key).
-std::vector<Eigen::MatrixXcd> readCache(const std::string& path, const std::string& key, std::size_t nk, int n) {
+// FNV-1a (hashText, io.hpp, the one hash of Whirl) over the key and the bytes of k, Q_re and Q_im as stored
+std::string cacheChecksum(const std::string& key, const std::vector<double>& k, const std::vector<double>& re,
+                          const std::vector<double>& im) {
+    std::string s = key;
+    for (const std::vector<double>* v : {&k, &re, &im}) {
+        const std::size_t n = v->size();
+        appendBytes(s, &n, sizeof n);
+        if (n) appendBytes(s, v->data(), n * sizeof(double));
+    }
+    return hashText(s);
+}
+
+// Q(k) of the cache when its key matches and its data pass the checksum; empty otherwise (absent, foreign or
+// unreadable file, other key: `why` stays empty; data that fail the checksum: `why` says so).
+std::vector<Eigen::MatrixXcd> readCache(const std::string& path, const std::string& key, const std::vector<double>& k_list, int n,
+                                        std::string& why) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return {};
+    const std::size_t nk = k_list.size();
     try {
         if (h5::readStringAttribute(path, "format") != kCacheFormat) return {};
         if (h5::readStringAttribute(path, "key") != key) return {};
-        const h5::Dataset re = h5::readDataset(path, "Q_re"), im = h5::readDataset(path, "Q_im");
+        const h5::Dataset re = h5::readDataset(path, "Q_re"), im = h5::readDataset(path, "Q_im"), k = h5::readDataset(path, "k");
+        if (cacheChecksum(key, k.data, re.data, im.data) != h5::readStringAttribute(path, "checksum")) {
+            why = "checksum does not match its data";
+            return {};
+        }
         const std::size_t rows = nk * static_cast<std::size_t>(n);
-        if (re.dims.size() != 2 || im.dims != re.dims || re.dims[0] != rows || re.dims[1] != static_cast<std::size_t>(n)) return {};
+        if (re.dims.size() != 2 || im.dims != re.dims || re.dims[0] != rows || re.dims[1] != static_cast<std::size_t>(n) ||
+            k.data != k_list)
+            return {};
         std::vector<Eigen::MatrixXcd> Q(nk, Eigen::MatrixXcd(n, n));
         for (std::size_t ik = 0; ik < nk; ++ik)
             for (int i = 0; i < n; ++i)
@@ -118,7 +139,7 @@ std::vector<Eigen::MatrixXcd> readCache(const std::string& path, const std::stri
                 }
         return Q;
     } catch (const Error&) {
-        return {};  // a broken cache is recomputed
+        return {};  // a broken cache (or one without its checksum) is recomputed
     }
 }
 
@@ -137,8 +158,10 @@ void writeCache(const std::string& path, const ModelAero& a) {
     h5::writeFile(path, {k, re, im},
                   {{"format", kCacheFormat},
                    {"key", a.key},
+                   {"checksum", cacheChecksum(a.key, k.data, re.data, im.data)},
                    {"contents", "Doublet-lattice generalised aerodynamic forces F_gen = q_inf Q(k) q (SI: N m per Pa per unit "
-                                "modal coordinate squared); Q_re / Q_im rows k-major: row ik * n + i, column j; k = omega b_ref / V"},
+                                "modal coordinate squared); Q_re / Q_im rows k-major: row ik * n + i, column j; k = omega b_ref / V; "
+                                "checksum: FNV-1a of the key and the bytes of k, Q_re, Q_im"},
                    {"mach", fmt::format("{:.17g}", in.mach)},
                    {"b_ref_m", fmt::format("{:.17g}", in.b_ref)},
                    {"n_modes", std::to_string(n)},
@@ -381,7 +404,8 @@ std::shared_ptr<const ModelAero> buildModelAero(const Record& ae, ModelAeroInput
     out->input = std::move(input);
     out->grids = std::move(grids);
     const auto& in = out->input;
-    if (!in.cache_path.empty()) out->Q = readCache(in.cache_path, out->key, in.k_list.size(), out->box_modes.modes());
+    std::string cache_failed;
+    if (!in.cache_path.empty()) out->Q = readCache(in.cache_path, out->key, in.k_list, out->box_modes.modes(), cache_failed);
     if (!out->Q.empty()) {
         out->cache_status = "reused";
         return out;
@@ -398,7 +422,7 @@ std::shared_ptr<const ModelAero> buildModelAero(const Record& ae, ModelAeroInput
         out->cache_status = "computed (no cache)";
     } else {
         writeCache(in.cache_path, *out);
-        out->cache_status = "computed";
+        out->cache_status = cache_failed.empty() ? "computed" : "recomputed (the cache's " + cache_failed + ")";
     }
     return out;
 }

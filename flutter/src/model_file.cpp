@@ -525,7 +525,12 @@ std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& inf
     }
     info.checks.push_back(t.checksum_scope == "all"
                               ? std::string("checksum: V, freq, H, rho, omega, mass_removed, frame, units, rotation, mask verified")
-                              : std::string("checksum: H only (a TM file written before the full checksum; its attributes are unprotected)"));
+                              : std::string("checksum: H only (a format-1 TM file written before the full checksum; its attributes "
+                                            "are unprotected)"));
+    if (t.checksum_scope != "all")
+        spdlog::warn("TM file {} ({}): a format-1 file without the full checksum: only H is protected, its attributes (rho, "
+                     "mass_removed, frame, ...) are not; write it again with this Whirl (e.g. whirl tm) to protect them",
+                     file, a.path("tm_file"));
     if (mirror) tm::flipRotationSense(t);
     sense = senseOf(t.rotation);
     omega = t.omega;

@@ -8,7 +8,7 @@
 //    definition of the generalised forces in dlm/include/whirl/dlm/aero.hpp), an independent check of the
 //    pressure, geometry and Q outputs against each other;
 //  - the Q(k) cache: reused (bit-identical) while geometry, modes, Mach and k list are unchanged,
-//    recomputed when any of them changes; bad input exits 2 naming the file and key.
+//    recomputed when any of them changes or its data fail its checksum; bad input exits 2 naming the file and key.
 #include "../cli/cli_run.hpp"
 #include "goland_beam.hpp"
 #include "whirl/dlm/aero.hpp"
@@ -293,6 +293,23 @@ TEST(DlmModelFile, CacheReusedWhileUnchangedRecomputedOnChange) {
     // a damaged cache is recomputed, not trusted
     whirl::clitest::writeFile(e.dlm->input.cache_path, "not an HDF5 file");
     EXPECT_EQ(load(f.model).dlm->cache_status, "computed");
+    // review: a cache whose Q was altered (scaled by 1.5, key and format kept) was "reused" and moved the flutter
+    // speed; its checksum over k, Q_re, Q_im fails and Q(k) is recomputed
+    {
+        const std::string c = e.dlm->input.cache_path;
+        whirl::h5::Dataset re = whirl::h5::readDataset(c, "Q_re"), im = whirl::h5::readDataset(c, "Q_im"), k = whirl::h5::readDataset(c, "k");
+        re.name = "Q_re";
+        im.name = "Q_im";
+        k.name = "k";
+        for (double& x : re.data) x *= 1.5;
+        std::vector<std::pair<std::string, std::string>> attrs;
+        for (const char* a : {"format", "key", "checksum"}) attrs.push_back({a, whirl::h5::readStringAttribute(c, a)});
+        whirl::h5::writeFile(c, {k, re, im}, attrs);
+        const auto g = load(f.model);
+        EXPECT_EQ(g.dlm->cache_status, "recomputed (the cache's checksum does not match its data)");
+        EXPECT_EQ(maxRelDiff(g.dlm->Q, e.dlm->Q), 0.0);
+        EXPECT_EQ(load(f.model).dlm->cache_status, "reused");  // the rewritten cache passes
+    }
     // cache: none
     t = std::regex_replace(t, std::regex("  symmetry: symmetric\n"), "  symmetry: symmetric\n  cache: none\n");
     whirl::clitest::writeFile(f.model, t);

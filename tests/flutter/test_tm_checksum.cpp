@@ -2,7 +2,9 @@
 // H, rho, Omega, mass_removed, frame, units and rotation (not only H), so a file whose rho, mass_removed or
 // rotation attribute was changed after writing is rejected; attributes out of range (rho <= 0, k_scale <= 0,
 // ...) are rejected on writing and reading; a format-1 file without `checksum` (written before it existed)
-// is still read, with checksum_scope "H".
+// is still read, with checksum_scope "H". Format 2 (the current one) must carry checksum and trim_checksum: a
+// file whose protection was deleted is rejected (review: a TM with the mass left in and a forged density passed
+// as "H only" with exit 0), and its checksum also covers dof_order, load_order and load_sign.
 #include "whirl/error.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/tm_file.hpp"
@@ -94,13 +96,51 @@ TEST(TmChecksum, ChangedAttributesAreDetected) {
     EXPECT_EQ(tm::hChecksum(sample().H), tm::hChecksum(sample().H));
 }
 
+// a format-1 file as Whirl wrote it before the `checksum` attribute (H_checksum only)
+void makeFormat1WithoutChecksum(const std::string& p) {
+    setNumber(p, "format_version", 1.0);
+    deleteAttr(p, "checksum");
+    deleteAttr(p, "trim_checksum");
+}
+
 TEST(TmChecksum, OlderFilesWithoutTheChecksumAreReadWithHOnly) {
     const std::string p = path("old.h5");
     tm::writeTmFile(p, sample());
-    deleteAttr(p, "checksum");
+    makeFormat1WithoutChecksum(p);
     const tm::TransferMatrixSet t = tm::readTmFile(p);
     EXPECT_EQ(t.checksum_scope, "H");
     EXPECT_EQ(t.rho, 1.255);
+    // a format-1 file with the format-1 checksum (without the orders and the sign) is verified as before
+    const std::string q = path("old_full.h5");
+    tm::writeTmFile(q, sample());
+    setNumber(q, "format_version", 1.0);
+    setText(q, "checksum", tm::dataChecksum(sample(), 1));
+    EXPECT_EQ(tm::readTmFile(q).checksum_scope, "all");
+    setNumber(q, "rho_kg_m3", 1.225);
+    expectRejected(q, "checksum does not match the data and attributes it covers");
+}
+
+// Review: deleting the `checksum` attribute of a current file fell back to "H only" with exit 0, so a TM with the
+// propeller mass left in (mass_removed = 0 changed to 1) and a forged density passed. A format-2 file without
+// checksum or trim_checksum is rejected; load_sign (what H means) is covered.
+TEST(TmChecksum, Format2FilesMustCarryTheirWholeProtection) {
+    tm::TransferMatrixSet withMass = sample();
+    withMass.mass_removed = false;
+    const std::string p = path("forged.h5");
+    tm::writeTmFile(p, withMass);
+    ASSERT_EQ(tm::readTmFile(p).checksum_scope, "all");
+    deleteAttr(p, "checksum");
+    setNumber(p, "mass_removed", 1.0);
+    setNumber(p, "rho_kg_m3", 1.5 * 1.255);
+    expectRejected(p, "attribute 'checksum' is missing: a format-2 file carries it");
+    const std::string q = path("no_trim_checksum.h5");
+    tm::writeTmFile(q, sample());
+    deleteAttr(q, "trim_checksum");
+    expectRejected(q, "attribute 'trim_checksum' is missing");
+    const std::string r = path("load_sign.h5");
+    tm::writeTmFile(r, sample());
+    setText(r, "load_sign", "loads on the propeller by the hub");
+    expectRejected(r, "checksum does not match the data and attributes it covers");
 }
 
 TEST(TmChecksum, AttributesAreRangeChecked) {
@@ -108,7 +148,7 @@ TEST(TmChecksum, AttributesAreRangeChecked) {
              {"rho_kg_m3", 0.0}, {"rho_kg_m3", -1.0}, {"k_scale", 0.0}, {"m_scale", -2.0}, {"omega_rad_s", 0.0}, {"f_max_hz", -1.0}}) {
         const std::string p = path(std::string("range_") + name + ".h5");
         tm::writeTmFile(p, sample());
-        deleteAttr(p, "checksum");  // an older file: only the range check can catch it
+        makeFormat1WithoutChecksum(p);  // an older file: only the range check can catch it
         setNumber(p, name, value);
         expectRejected(p, std::string("attribute ") + name + " must be finite and");
     }
@@ -118,7 +158,7 @@ TEST(TmChecksum, AttributesAreRangeChecked) {
     expectRejected(p, "attribute mass_removed must be 0 or 1");
     const std::string u = path("units.h5");
     tm::writeTmFile(u, sample());
-    deleteAttr(u, "checksum");
+    makeFormat1WithoutChecksum(u);
     setText(u, "units", "kg-m-s");
     expectRejected(u, "attribute units must be SI or t-mm-s");
     // and on writing
@@ -231,8 +271,8 @@ TEST(TmChecksum, DatasetDeclaringMoreThanTheFileHoldsIsAnError) {
 }
 
 // The trim datasets (the steady-load term of the flutter equation uses trim/torque) are protected by
-// `trim_checksum`: a torque changed after writing is detected; a file without the attribute (written before it)
-// is read with trim_checksum_verified = false.
+// `trim_checksum`: a torque changed after writing is detected; a format-1 file without the attribute (written
+// before it) is read with trim_checksum_verified = false.
 TEST(TmChecksum, TrimTorqueIsProtected) {
     tm::TransferMatrixSet t = sample();
     t.trim_pitch_075 = {0.6, 0.7};
@@ -256,7 +296,9 @@ TEST(TmChecksum, TrimTorqueIsProtected) {
     expectRejected(f, "trim_checksum does not match");
     const std::string g = path("trim_old.h5");
     tm::writeTmFile(g, t);
+    setNumber(g, "format_version", 1.0);
     deleteAttr(g, "trim_checksum");
+    setText(g, "checksum", tm::dataChecksum(t, 1));
     const tm::TransferMatrixSet old = tm::readTmFile(g);
     EXPECT_FALSE(old.trim_checksum_verified);
     EXPECT_EQ(old.trim_torque, t.trim_torque);

@@ -18,10 +18,14 @@
 //     mass_removed, gyroscopic_included, mask, operations (one per line, in the order applied), inputs,
 //     model_file, model_text, model_hash, whirl_version, H_checksum (FNV-1a of H_re and H_im bytes),
 //     checksum (FNV-1a of everything a flutter result depends on: V, freq, H, rho_kg_m3, omega_rad_s,
-//     mass_removed, gyroscopic_included, frame, units, rotation, mask; see dataChecksum).
+//     mass_removed, gyroscopic_included, frame, units, rotation, mask, dof_order, load_order, load_sign; see
+//     dataChecksum), trim_checksum (FNV-1a of the trim datasets pitch_075, thrust, torque, power, converged).
 // Attributes are range-checked on writing and reading (validateAttributes: rho > 0, omega > 0, k_scale > 0,
-// m_scale > 0, units SI | t-mm-s, mask none | mask1..3, ...). Files of format 1 written before the
-// `checksum` attribute existed are still read: only their H_checksum is verified and checksum_scope says so.
+// m_scale > 0, units SI | t-mm-s, mask none | mask1..3, ...). Format 2 (written now) must carry H_checksum,
+// checksum and trim_checksum: a file without one is rejected. Format 1 (older) files are still read as they
+// were documented: their checksum (without dof_order, load_order, load_sign) and trim_checksum are verified
+// when present; a format-1 file written before the `checksum` attribute existed has only its H_checksum
+// verified, and checksum_scope says so ("H").
 // Writing is atomic (PATH.tmp.PID, then rename): a reader never sees a half-written file. Reading
 // validates everything and rejects a file Whirl did not write, a truncated or altered one, with a
 // whirl::Error naming the file and what is wrong.
@@ -35,7 +39,7 @@
 namespace whirl::tm {
 
 inline constexpr const char* kFormat = "whirl-tm";
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;  // 2: checksum and trim_checksum required, checksum covers the orders and sign
 
 struct TransferMatrixSet {
     // ---- data ----
@@ -113,8 +117,8 @@ struct TransferMatrixSet {
 std::string hChecksum(const std::vector<std::complex<double>>& H);
 // FNV-1a checksum of what a flutter result depends on (the `checksum` attribute): the bytes of V, freq,
 // H_re, H_im, rho, omega, mass_removed and gyroscopic_included (as 1/0 doubles), then frame, units,
-// rotation and mask (each with its length).
-std::string dataChecksum(const TransferMatrixSet& tm);
+// rotation and mask (each with its length), from format 2 on then dof_order, load_order and load_sign.
+std::string dataChecksum(const TransferMatrixSet& tm, int format_version = kFormatVersion);
 
 // Write atomically; throws whirl::Error naming the file on failure. Sets whirl_version when empty and
 // model_hash from model_text when model_hash is empty.

@@ -9,8 +9,9 @@
 //
 // Q(k) cache: an HDF5 file with the table of one (geometry, modes, Mach, k list) set, identified by an
 // FNV-1a hash of everything that enters Q (box corners, normals and areas, the spline-interpolated modal
-// motion of every box, per-box slipstream factors, Mach, k list, b_ref). A cache whose key matches is read
-// back; otherwise Q(k) is computed and the cache rewritten atomically (temp file + rename).
+// motion of every box, per-box slipstream factors, Mach, k list, b_ref). The cache carries a checksum (FNV-1a
+// of the key and the bytes of its k, Q_re, Q_im). A cache whose key matches and whose data pass the checksum is
+// read back; otherwise Q(k) is computed and the cache rewritten atomically (temp file + rename).
 #pragma once
 
 #include "whirl/dlm/aero.hpp"
@@ -84,7 +85,8 @@ struct ModelAero {
     std::vector<double> wkk;       // w_kk per slipstream
     std::vector<Eigen::MatrixXcd> Q;  // per k of input.k_list, F_gen = q_inf Q q (SI)
     std::string key;               // cache key (16 hex digits)
-    std::string cache_status;      // "computed" | "reused" | "computed (no cache)"
+    // "computed" | "reused" | "computed (no cache)" | "recomputed (the cache's checksum does not match its data)"
+    std::string cache_status;
 };
 
 // Builds the splines (errors at `aero.splines[i]` of `ae`), the box modes and slipstream factors, and
