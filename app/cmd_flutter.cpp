@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -32,10 +33,12 @@ namespace fs = std::filesystem;
 // Houbolt-Reed parameters of a propeller file: N, R, Omega, rotation, lift slope, the blade's chord on
 // 41 equally spaced stations from the root to the tip radius (linear between the file's stations), and
 // the polar inertia of the modelled rotating parts (blades + hub + extra_polar_inertia) for the
-// gyroscopic term. rho and the lift-deficiency option are set by the caller.
+// gyroscopic term, and its operating.rho (which a caller may replace by a density it is given explicitly).
+// The lift-deficiency option is set by the caller.
 HouboltReedParams hrParamsFromPropellerFile(const std::string& path) {
     const sim::PropellerDefinition p = sim::loadPropeller(path);
     HouboltReedParams h;
+    h.rho = p.operating.rho;
     h.n_blades = p.n_blades;
     h.radius = p.tipRadius();
     h.omega_rot = p.omega;
@@ -128,20 +131,25 @@ void exportHrNastran(const std::string& file, const HouboltReedPropeller& hr, co
     src.file = file;
     src.file_hash = hashText(bytes.str());
     src.producer = "whirl hr --nastran";
-    src.notes.push_back(fmt::format("{}; rho = {:g} kg/m^3; Theodorsen lift lag {} (Houbolt-Reed strip theory).", hr.describe(),
+    src.notes.push_back(fmt::format("{}; rho = {} kg/m^3; Theodorsen lift lag {} (Houbolt-Reed strip theory).", hr.describe(),
                                     hr.params().rho, toString(lag)));
     writeNastranExport(t, o, src, true);
 }
 
-void runHr(const std::string& file, const std::vector<double>& speeds, double rho, LiftLag lag, bool json,
+// rho: the --rho option when given, otherwise the propeller file's operating.rho (one default: the file's)
+void runHr(const std::string& file, const std::vector<double>& speeds, std::optional<double> rho_opt, LiftLag lag, bool json,
            const NastranExportOptions& nx) {
     if (!nx.dir.empty()) checkNastranExportOptions(nx);
     if (speeds.empty()) throw InputError("command line", 0, "--v", "give at least one airspeed");
     for (double v : speeds)
         if (!(v > 0.0)) throw InputError("command line", 0, "--v", "airspeeds must be > 0 m/s", fmt::format("{:g}", v));
-    if (!(rho > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{:g}", rho));
+    if (rho_opt && !(*rho_opt > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{}", *rho_opt));
     HouboltReedParams p = hrParamsFromPropellerFile(file);
-    p.rho = rho;
+    const double file_rho = p.rho;
+    if (rho_opt) p.rho = *rho_opt;
+    const double rho = p.rho;
+    if (!(rho > 0.0))  // a propeller file for vacuum runs (operating.rho: 0) has no Houbolt-Reed loads
+        throw InputError(file, 0, "operating.rho", "Houbolt-Reed matrices need an air density > 0 (give --rho)", fmt::format("{}", rho));
     p.lift_lag = lag;
     const HouboltReedPropeller hr(p);
     ordered_json out;
@@ -155,6 +163,8 @@ void runHr(const std::string& file, const std::vector<double>& speeds, double rh
     out["omega_rad_s"] = p.omega_rot;
     out["rotation"] = toString(p.sense);
     out["rho_kg_m3"] = rho;
+    out["rho_source"] = rho_opt ? fmt::format("--rho (the propeller file's operating.rho is {} kg/m^3)", file_rho)
+                                : std::string("the propeller file's operating.rho");
     out["lift_slope_per_rad"] = p.lift_slope;
     out["lift_lag"] = toString(lag);
     out["polar_inertia_kg_m2"] = p.polar_inertia;
@@ -162,7 +172,8 @@ void runHr(const std::string& file, const std::vector<double>& speeds, double rh
     out["G"] = mat6(hr.gyroscopic());
     out["H"] = "H(omega) = K + i omega (D + G), loads by the propeller on the hub node";
     ordered_json arr = ordered_json::array();
-    std::string text = fmt::format("{}\n{}\nframe P, DOF order [x, y, z, phi, theta, psi], SI\n", file, hr.describe());
+    std::string text = fmt::format("{}\n{}\nrho = {} kg/m^3 ({})\nframe P, DOF order [x, y, z, phi, theta, psi], SI\n", file,
+                                   hr.describe(), rho, out["rho_source"].get<std::string>());
     for (double V : speeds) {
         const HrDerivatives d = hr.derivatives(V);
         const double J = kPi * V / (p.omega_rot * p.radius);
@@ -592,12 +603,12 @@ void registerFlutterCommands(CLI::App& app) {
                                            "(frame P, SI; H = K + i omega (D + G)).");
         auto file = std::make_shared<std::string>();
         auto v = std::make_shared<std::vector<double>>();
-        auto rho = std::make_shared<double>(1.255);  // the thesis sea-level value (§3.1.3)
+        auto rho = std::make_shared<double>(0.0);
         auto lag = std::make_shared<std::string>(toString(HouboltReedParams{}.lift_lag));
         auto json = std::make_shared<bool>(false);
         c->add_option("FILE", *file, "Propeller model file (YAML)")->required()->check(CLI::ExistingFile);
         c->add_option("--v", *v, "Airspeeds (m/s), comma separated")->required()->delimiter(',');
-        c->add_option("--rho", *rho, "Air density (kg/m^3); default: the thesis' sea-level value 1.255, not ISA's 1.225")->capture_default_str();
+        auto* rho_opt = c->add_option("--rho", *rho, "Air density (kg/m^3); default: operating.rho of the propeller file");
         c->add_option("--lag", *lag,
                       "Theodorsen lift deficiency at the blade's 1/rev reduced frequency: at_075R (one C(k) at 0.75 R, the "
                       "classical Houbolt-Reed derivatives of the thesis), per_strip (each strip at its own k) or none "
@@ -611,7 +622,7 @@ void registerFlutterCommands(CLI::App& app) {
             if (nx->dir.empty())
                 for (const char* opt : {"--units", "--turn-xy", "--axes", "--grid", "--refc"})
                     if (c->count(opt)) throw InputError("command line", 0, opt, "is an option of the DMIG export: give --nastran DIR too");
-            runHr(*file, *v, *rho, liftLagFromString(*lag), *json, *nx);
+            runHr(*file, *v, rho_opt->count() ? std::optional<double>(*rho) : std::nullopt, liftLagFromString(*lag), *json, *nx);
         });
     }
     {

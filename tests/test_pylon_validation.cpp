@@ -18,12 +18,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "whirl/error.hpp"
 #include "whirl/sim/modal_fit.hpp"
 #include "whirl/sim/pylon_sim.hpp"
 #include "whirl/sim/trim.hpp"
+#include "whirl/validate/pylon_structure.hpp"
 #include "whirl/validate/pylon_validation.hpp"
 
 using namespace whirl;
@@ -380,3 +382,127 @@ void expectThrustTrimAgreement(const char* trim, const std::vector<double>& spee
 TEST(PylonValidation, PowerTrimTimeDomainEqualsTmWithSteadyTorque) { expectThrustTrimAgreement("power", {120.0, 135.0}, 0.005); }
 
 TEST(PylonValidation, ThrustOverQTrimTimeDomainEqualsTmWithSteadyTorque) { expectThrustTrimAgreement("tq", {120.0, 135.0}, 0.005); }
+
+// Review: `whirl validate` read the structure file's mass, stiffness and hub modes by hand and dropped its
+// structural_damping (and its units, matrix files, viscous damping), so it validated another model than `whirl run`
+// reports (91.6 vs 111.5 m/s on a user's case). The pylon is read as the flutter run reads it: t-mm-s and SI give
+// the same pylon (thesis Eq. 4.5), a viscous damping matrix becomes the pivot dampers, and what the time-domain
+// pylon cannot represent (structural damping g, airframe aerodynamics, a non-pylon hub mode) is refused naming the
+// file, line and key.
+TEST(PylonStructure, ReadAsTheFlutterRunReadsItOrRefused) {
+    const std::string si = R"(kind: modal
+name: pylon
+structure:
+  n_modes: 2
+  mass: [[34.82, 0], [0, 34.82]]
+  stiffness: [[1.37e5, 0], [0, 1.66e5]]
+  damping: [[40, 0], [0, 55]]
+propellers:
+  - name: p
+    model: none
+    added_polar_inertia: 3.093
+    omega: 168.3
+    hub_modes: [[0, 0], [0, 0.85], [-0.85, 0], [0, 0], [1, 0], [0, 1]]
+)";
+    const std::string tmm = R"(kind: modal
+name: pylon
+units: t-mm-s
+structure:
+  n_modes: 2
+  mass: [[34820, 0], [0, 34820]]
+  stiffness: [[1.37e8, 0], [0, 1.66e8]]
+  damping: [[40000, 0], [0, 55000]]
+propellers:
+  - name: p
+    model: none
+    added_polar_inertia: 3.093
+    omega: 168.3
+    hub_modes: [[0, 0], [0, 850], [-850, 0], [0, 0], [1, 0], [0, 1]]
+)";
+    for (const std::string* text : {&si, &tmm}) {
+        const PylonDefinition p = validate::pylonOfModalFile(flutter::parseModalModelText(*text, "pylon.yaml", nullptr), 168.3);
+        EXPECT_NEAR(p.pivot_distance, 0.85, 1e-15);
+        EXPECT_NEAR(p.i_theta, 34.82, 1e-12);
+        EXPECT_NEAR(p.k_psi, 1.66e5, 1e-9);
+        EXPECT_NEAR(p.damping_theta, 40.0, 1e-12);
+        EXPECT_NEAR(p.damping_psi, 55.0, 1e-12);
+        EXPECT_EQ(p.added_polar_inertia, 3.093);
+    }
+    auto refused = [](const std::string& text, int line, const std::string& key, const std::string& needle, double omega = 168.3) {
+        try {
+            validate::pylonOfModalFile(flutter::parseModalModelText(text, "pylon.yaml", nullptr), omega);
+            ADD_FAILURE() << "no error for " << key;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), "pylon.yaml") << e.what();
+            EXPECT_EQ(e.line(), line) << e.what();
+            EXPECT_EQ(e.key(), key) << e.what();
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    };
+    std::string g = si;
+    g.insert(g.find("propellers:"), "  structural_damping: [0.02, 0.02]\n");
+    refused(g, 8, "structure.structural_damping", "no structural (hysteretic) damping g");
+    std::string coupled = si;
+    coupled.replace(coupled.find("[[40, 0], [0, 55]]"), 18, "[[40, 5], [5, 55]]");
+    refused(coupled, 7, "structure.damping", "a diagonal (or no) viscous damping matrix");
+    std::string hub = si;
+    hub.replace(hub.find("[0, 0], [1, 0], [0, 1]]"), 23, "[0.1, 0], [1, 0], [0, 1]]");
+    refused(hub, 13, "propellers[0].hub_modes", "row 3");
+    refused(si, 12, "propellers[0].omega", "the study's propeller at its Omega = 150 rad/s", 150.0);
+    std::string aero = si + "aero:\n  kind: theodorsen_strips\n  strips:\n    - {span: 1, chord: 0.5, plunge: [1, 0], pitch: [0, 1]}\n";
+    refused(aero, 15, "aero", "no airframe aerodynamics");
+}
+
+// Review: with every speed unstable neither domain has a flutter onset and the validation printed "nan m/s ...
+// passed". The flutter-speed check says what it compared, and fails when there is no onset to compare while a
+// mode is unstable (or a domain finds one the other does not).
+TEST(PylonValidation, FlutterSpeedCheckSaysWhatItCompared) {
+    auto result = [](std::vector<std::pair<double, double>> zeta_td_fd) {
+        validate::PylonValidationResult r;
+        for (std::size_t i = 0; i < zeta_td_fd.size(); ++i) {
+            validate::PylonValidationPoint p;
+            p.v = 100.0 + 10.0 * i;
+            for (int dir : {-1, 1}) {
+                validate::ModeComparison m;
+                m.direction = dir;
+                m.zeta_td = dir < 0 ? zeta_td_fd[i].first : 0.05;
+                m.zeta_fd = dir < 0 ? zeta_td_fd[i].second : 0.05;
+                p.modes.push_back(m);
+            }
+            r.points.push_back(p);
+        }
+        r.vf_time = r.vf_frequency = std::numeric_limits<double>::quiet_NaN();
+        return r;
+    };
+    // every speed unstable in both: nothing to compare, failed, and no "nan"
+    validate::FlutterSpeedCheck c = validate::checkFlutterSpeeds(result({{-0.01, -0.012}, {-0.02, -0.02}}), 0.02);
+    EXPECT_FALSE(c.passed);
+    EXPECT_FALSE(c.compared);
+    EXPECT_EQ(c.text.find("nan"), std::string::npos) << c.text;
+    EXPECT_NE(c.text.find("no flutter speed to compare"), std::string::npos) << c.text;
+    EXPECT_NE(c.text.find("unstable at 100 m/s"), std::string::npos) << c.text;
+    // stable at every speed in both: passed, saying so
+    c = validate::checkFlutterSpeeds(result({{0.01, 0.012}, {0.02, 0.02}}), 0.02);
+    EXPECT_TRUE(c.passed);
+    EXPECT_NE(c.text.find("both stable at every speed 100..110 m/s"), std::string::npos) << c.text;
+    // an onset in one domain only
+    validate::PylonValidationResult one = result({{0.01, 0.01}, {-0.01, 0.01}});
+    one.vf_time = 105.0;
+    c = validate::checkFlutterSpeeds(one, 0.02);
+    EXPECT_FALSE(c.passed);
+    EXPECT_NE(c.text.find("the time domain finds flutter at 105.00 m/s, the TM solution none"), std::string::npos) << c.text;
+    // both: compared with the tolerance
+    one.vf_frequency = 104.0;
+    c = validate::checkFlutterSpeeds(one, 0.02);
+    EXPECT_TRUE(c.compared);
+    EXPECT_TRUE(c.passed);
+    EXPECT_NEAR(c.rel_difference, 1.0 / 104.0, 1e-15);
+    one.vf_frequency = 110.0;
+    EXPECT_FALSE(validate::checkFlutterSpeeds(one, 0.02).passed);
+    // a whirl mode the fit did not find: the stability cannot be stated
+    validate::PylonValidationResult lost = result({{0.01, 0.01}, {0.01, 0.01}});
+    lost.points[1].modes[0].zeta_td = std::numeric_limits<double>::quiet_NaN();
+    c = validate::checkFlutterSpeeds(lost, 0.02);
+    EXPECT_FALSE(c.passed);
+    EXPECT_NE(c.text.find("a whirl mode was not found at 110 m/s"), std::string::npos) << c.text;
+}

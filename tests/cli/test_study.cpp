@@ -711,6 +711,37 @@ TEST(Validate, RigidBladesTimeDomainAgreesWithTm) {
     EXPECT_TRUE(fs::exists(out / "validate.json"));
 }
 
+// Review: `whirl validate` dropped the structure file's structural_damping and validated another model than
+// `whirl run` reports (91.6 vs 111.5 m/s on a user's case). The time-domain pylon has no hysteretic damping, so
+// the command refuses before any simulation: exit 2 naming the file, line and key.
+TEST(Validate, StructuralDampingIsRefusedNotDropped) {
+    TempDir tmp;
+    auto text = [](const std::string& f) {
+        std::ifstream in(f);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    };
+    std::string structure = text(kSource + "/models/2dof.yaml"), study = text(kSource + "/models/study-2dof.yaml");
+    auto replace = [](std::string& t, const std::string& a, const std::string& b) {
+        const auto p = t.find(a);
+        ASSERT_NE(p, std::string::npos) << a;
+        t.replace(p, a.size(), b);
+    };
+    replace(structure, "propeller_file: propeller.yaml", "propeller_file: " + kSource + "/models/propeller.yaml");
+    replace(structure, "propellers:\n", "  structural_damping: [0.03, 0.03]\npropellers:\n");
+    replace(study, "propeller_file: propeller.yaml", "propeller_file: " + kSource + "/models/propeller.yaml");
+    replace(study, "structure_file: 2dof.yaml", "structure_file: damped.yaml");
+    std::ofstream(tmp.path() / "damped.yaml") << structure;
+    std::ofstream(tmp.path() / "study.yaml") << study;
+    const Result r = runWhirl({"validate", (tmp.path() / "study.yaml").string(), "--v", "120", "--out", (tmp.path() / "v").string()},
+                              tmp.path());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("damped.yaml:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("structure.structural_damping"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no structural (hysteretic) damping g"), std::string::npos) << r.err;
+}
+
 // `whirl validate` at the thrust trims (thesis §3.1.3: maximum power, constant T/q): with the study's
 // flutter.steady_loads (models/study-2dof.yaml: gimbal_pitch_yaw, the time-domain pylon's kinematics;
 // docs/steady-loads.md) the TM solution matches the free pylon as at windmilling; with steady_loads: none (the

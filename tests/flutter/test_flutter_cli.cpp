@@ -140,6 +140,41 @@ TEST(FlutterCli, HrMatricesEqualTheLibrary) {
     }
 }
 
+// Review: `whirl hr` defaulted to rho 1.255 and ignored the propeller file's operating.rho (1.225 in that file), so
+// `whirl hr --nastran` wrote DMIG at another density without a word. Without --rho it uses the file's density (the
+// matrices equal the library's at that rho; HR loads are proportional to rho); --rho replaces it and says so.
+TEST(FlutterCli, HrUsesThePropellerFilesDensity) {
+    const fs::path d = tmpDir("hr_rho");
+    std::string text = slurp(kSource + "/models/propeller.yaml");
+    const auto at = text.find("  rho: 1.255");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 12, "  rho: 1.225");
+    const std::string prop = (d / "propeller-isa.yaml").string();
+    std::ofstream(prop) << text;
+    const RunResult r = runWhirl(fmt::format("hr {} --v 100 --json", prop), d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["rho_kg_m3"].get<double>(), 1.225);
+    EXPECT_EQ(j["rho_source"], "the propeller file's operating.rho");
+    HouboltReedParams p = hrParams(prop);
+    p.rho = 1.225;
+    const Mat6d K = HouboltReedPropeller(p).stiffness(100.0);
+    for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) EXPECT_NEAR(j["speeds"][0]["K"][a][b].get<double>(), K(a, b), 1e-12 * K.norm());
+    const RunResult o = runWhirl(fmt::format("hr {} --v 100 --rho 1.3 --json", prop), d);
+    ASSERT_EQ(o.code, 0) << o.err;
+    const json k = json::parse(o.out);
+    EXPECT_EQ(k["rho_kg_m3"].get<double>(), 1.3);
+    EXPECT_EQ(k["rho_source"], "--rho (the propeller file's operating.rho is 1.225 kg/m^3)");
+    EXPECT_NEAR(k["speeds"][0]["K"][4][4].get<double>(), K(4, 4) * 1.3 / 1.225, 1e-12 * K.norm());
+    // the DMIG export states the density it was written at
+    ASSERT_EQ(runWhirl(fmt::format("hr {} --v 100 --nastran {} --grid 7", prop, (d / "dmig").string()), d).code, 0);
+    bool found = false;
+    for (const auto& e : fs::recursive_directory_iterator(d / "dmig"))
+        if (e.is_regular_file() && slurp(e.path()).find("rho = 1.225 kg/m^3") != std::string::npos) found = true;
+    EXPECT_TRUE(found) << "no DMIG file names rho = 1.225 kg/m^3";
+}
+
 TEST(FlutterCli, MapWritesGridAndBoundary) {
     const fs::path d = tmpDir("map");
     const RunResult r = runWhirl(fmt::format("map {}/models/2dof.yaml --v 120 --grid k_theta=3e4:2e5:6,k_psi=3e4:2e5:6 --json --out {}/out",

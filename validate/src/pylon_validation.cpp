@@ -56,6 +56,50 @@ void interpolateOnset(const std::vector<double>& v, const std::vector<std::vecto
         }
 }
 
+FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tolerance) {
+    FlutterSpeedCheck c;
+    c.rel_difference = kNaN;
+    const bool ft = std::isfinite(r.vf_time), ff = std::isfinite(r.vf_frequency);
+    if (r.points.empty()) {
+        c.text = "no speeds";
+        return c;
+    }
+    const double v0 = r.points.front().v, v1 = r.points.back().v;
+    if (ft && ff) {
+        c.compared = true;
+        c.rel_difference = std::abs(r.vf_time - r.vf_frequency) / r.vf_frequency;
+        c.passed = c.rel_difference <= tolerance;
+        c.text = fmt::format("time domain {:.2f} m/s, TM {:.2f} m/s ({:.2f} %{})", r.vf_time, r.vf_frequency, 100 * c.rel_difference,
+                             c.passed ? "" : fmt::format(" > {:g} %", 100 * tolerance));
+        return c;
+    }
+    if (ft != ff) {
+        c.text = fmt::format("{} finds flutter at {:.2f} m/s, {} none in {:g}..{:g} m/s", ft ? "the time domain" : "the TM solution",
+                             ft ? r.vf_time : r.vf_frequency, ft ? "the TM solution" : "the time domain", v0, v1);
+        return c;
+    }
+    // no onset in either: stable at every speed (passed), or unstable without an onset (nothing to compare)
+    auto state = [&](bool time_domain) -> std::string {
+        double first_unstable = kNaN;
+        for (const auto& p : r.points)
+            for (const auto& m : p.modes) {
+                const double z = time_domain ? m.zeta_td : m.zeta_fd;
+                if (std::isnan(z)) return fmt::format("a whirl mode was not found at {:g} m/s", p.v);
+                if (z <= 0 && std::isnan(first_unstable)) first_unstable = p.v;
+            }
+        return std::isnan(first_unstable) ? std::string() : fmt::format("unstable at {:g} m/s without an onset in the range", first_unstable);
+    };
+    const std::string st = state(true), sf = state(false);
+    if (st.empty() && sf.empty()) {
+        c.passed = true;
+        c.text = fmt::format("no flutter speed to compare: both stable at every speed {:g}..{:g} m/s", v0, v1);
+        return c;
+    }
+    c.text = fmt::format("no flutter speed to compare (time domain: {}; TM: {}); give speeds that start below the flutter speed",
+                         st.empty() ? "stable at every speed" : st, sf.empty() ? "stable at every speed" : sf);
+    return c;
+}
+
 FrequencyDomainResult pylonFrequencyDomain(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                            const std::vector<identify::PointTM>& tms,
                                            const std::vector<sim::PylonMassProperties>& mass, bool method_pk,

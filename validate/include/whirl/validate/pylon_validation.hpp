@@ -73,6 +73,20 @@ struct PylonValidationResult {
     double vf_solver = 0, f_flutter_solver = 0;
 };
 
+// The flutter-speed part of the acceptance: what was compared and whether it passed. Both domains with an
+// onset: compared, passed when |vf_time - vf_frequency| <= tolerance vf_frequency. Neither with an onset and both
+// stable (damping ratio > 0) at every speed of every mode: nothing to compare, passed (the damping ratios and
+// frequencies were compared). Otherwise (an onset in one domain only; or no onset while a mode is unstable,
+// e.g. every speed unstable): failed, `text` says why. A damping ratio the fit did not find (NaN) counts as
+// neither stable nor unstable: the stability cannot be stated, failed.
+struct FlutterSpeedCheck {
+    bool compared = false;  // both onsets found
+    bool passed = false;
+    double rel_difference = 0;  // |vf_time - vf_frequency| / vf_frequency when compared (NaN otherwise)
+    std::string text;           // e.g. "time domain 141.20 m/s, TM 140.90 m/s (0.21 %)"
+};
+FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tolerance);
+
 // Speeds strictly increasing. progress(done, total) after each speed (any thread; may be empty).
 PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                     const std::vector<double>& speeds, const PylonValidationSettings& s,
