@@ -454,8 +454,9 @@ propellers:
 }
 
 // Review: with every speed unstable neither domain has a flutter onset and the validation printed "nan m/s ...
-// passed". The flutter-speed check says what it compared, and fails when there is no onset to compare while a
-// mode is unstable (or a domain finds one the other does not).
+// passed". The flutter-speed check says what it compared: without an onset in either domain the flutter speed is
+// "not compared" (passed only when both domains agree on the stability at every speed); an onset in one domain
+// only, a stability that differs, or a whirl mode not found fails with the reason.
 TEST(PylonValidation, FlutterSpeedCheckSaysWhatItCompared) {
     auto result = [](std::vector<std::pair<double, double>> zeta_td_fd) {
         validate::PylonValidationResult r;
@@ -474,17 +475,21 @@ TEST(PylonValidation, FlutterSpeedCheckSaysWhatItCompared) {
         r.vf_time = r.vf_frequency = std::numeric_limits<double>::quiet_NaN();
         return r;
     };
-    // every speed unstable in both: nothing to compare, failed, and no "nan"
+    // every speed unstable in both: the flutter speed is not compared (and no "nan")
     validate::FlutterSpeedCheck c = validate::checkFlutterSpeeds(result({{-0.01, -0.012}, {-0.02, -0.02}}), 0.02);
-    EXPECT_FALSE(c.passed);
+    EXPECT_TRUE(c.passed);
     EXPECT_FALSE(c.compared);
     EXPECT_EQ(c.text.find("nan"), std::string::npos) << c.text;
-    EXPECT_NE(c.text.find("no flutter speed to compare"), std::string::npos) << c.text;
-    EXPECT_NE(c.text.find("unstable at 100 m/s"), std::string::npos) << c.text;
-    // stable at every speed in both: passed, saying so
+    EXPECT_EQ(c.text, "not compared: no flutter onset in 100..110 m/s, both domains unstable from 100 m/s (start the speeds below "
+                      "the flutter speed to compare it)");
+    // stable at every speed in both
     c = validate::checkFlutterSpeeds(result({{0.01, 0.012}, {0.02, 0.02}}), 0.02);
     EXPECT_TRUE(c.passed);
-    EXPECT_NE(c.text.find("both stable at every speed 100..110 m/s"), std::string::npos) << c.text;
+    EXPECT_EQ(c.text, "not compared: no flutter onset in 100..110 m/s, both domains stable at every speed");
+    // no onset in either, but one domain unstable where the other is stable: failed
+    c = validate::checkFlutterSpeeds(result({{-0.01, 0.01}, {-0.02, 0.02}}), 0.02);
+    EXPECT_FALSE(c.passed);
+    EXPECT_NE(c.text.find("the domains differ in stability at 100 m/s"), std::string::npos) << c.text;
     // an onset in one domain only
     validate::PylonValidationResult one = result({{0.01, 0.01}, {-0.01, 0.01}});
     one.vf_time = 105.0;
@@ -499,7 +504,7 @@ TEST(PylonValidation, FlutterSpeedCheckSaysWhatItCompared) {
     EXPECT_NEAR(c.rel_difference, 1.0 / 104.0, 1e-15);
     one.vf_frequency = 110.0;
     EXPECT_FALSE(validate::checkFlutterSpeeds(one, 0.02).passed);
-    // a whirl mode the fit did not find: the stability cannot be stated
+    // a whirl mode the fit did not find: the stability cannot be compared
     validate::PylonValidationResult lost = result({{0.01, 0.01}, {0.01, 0.01}});
     lost.points[1].modes[0].zeta_td = std::numeric_limits<double>::quiet_NaN();
     c = validate::checkFlutterSpeeds(lost, 0.02);

@@ -777,6 +777,11 @@ TEST(Validate, ThrustTrimsNeedTheSteadyLoadTerm) {
         EXPECT_EQ(j["trim"], trim);
         EXPECT_EQ(j["steady_loads"], "gimbal_pitch_yaw");
         EXPECT_TRUE(j["acceptance"]["passed"].get<bool>()) << trim;
+        // one speed, unstable in both domains: no flutter speed to compare, and the report says so (it printed
+        // "nan m/s ... passed")
+        EXPECT_EQ(j["acceptance"]["flutter_speed"], "not compared: no flutter onset in 135..135 m/s, both domains unstable from 135 "
+                                                    "m/s (start the speeds below the flutter speed to compare it)")
+            << trim;
         EXPECT_LT(j["acceptance"]["max_abs_d_zeta"].get<double>(), 1e-4) << trim;
         const json& back = j["points"][0]["modes"][0];
         EXPECT_EQ(back["mode"], "backward");

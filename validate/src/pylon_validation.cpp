@@ -78,25 +78,31 @@ FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tole
                              ft ? r.vf_time : r.vf_frequency, ft ? "the TM solution" : "the time domain", v0, v1);
         return c;
     }
-    // no onset in either: stable at every speed (passed), or unstable without an onset (nothing to compare)
-    auto state = [&](bool time_domain) -> std::string {
-        double first_unstable = kNaN;
-        for (const auto& p : r.points)
-            for (const auto& m : p.modes) {
-                const double z = time_domain ? m.zeta_td : m.zeta_fd;
-                if (std::isnan(z)) return fmt::format("a whirl mode was not found at {:g} m/s", p.v);
-                if (z <= 0 && std::isnan(first_unstable)) first_unstable = p.v;
+    // no onset in either: nothing to compare; the two domains must then agree on the stability of every mode at
+    // every speed (the damping ratios and frequencies are compared by the rest of the acceptance)
+    double first_unstable = kNaN;
+    for (const auto& p : r.points)
+        for (const auto& m : p.modes) {
+            if (std::isnan(m.zeta_td) || std::isnan(m.zeta_fd)) {
+                c.text = fmt::format("no flutter onset in {:g}..{:g} m/s, and a whirl mode was not found at {:g} m/s: the stability "
+                                     "cannot be compared",
+                                     v0, v1, p.v);
+                return c;
             }
-        return std::isnan(first_unstable) ? std::string() : fmt::format("unstable at {:g} m/s without an onset in the range", first_unstable);
-    };
-    const std::string st = state(true), sf = state(false);
-    if (st.empty() && sf.empty()) {
-        c.passed = true;
-        c.text = fmt::format("no flutter speed to compare: both stable at every speed {:g}..{:g} m/s", v0, v1);
-        return c;
-    }
-    c.text = fmt::format("no flutter speed to compare (time domain: {}; TM: {}); give speeds that start below the flutter speed",
-                         st.empty() ? "stable at every speed" : st, sf.empty() ? "stable at every speed" : sf);
+            if ((m.zeta_td <= 0) != (m.zeta_fd <= 0)) {
+                c.text = fmt::format("no flutter onset in {:g}..{:g} m/s, but the domains differ in stability at {:g} m/s (damping ratio: "
+                                     "time domain {:.4g}, TM {:.4g})",
+                                     v0, v1, p.v, m.zeta_td, m.zeta_fd);
+                return c;
+            }
+            if (m.zeta_td <= 0 && std::isnan(first_unstable)) first_unstable = p.v;
+        }
+    c.passed = true;
+    c.text = std::isnan(first_unstable)
+                 ? fmt::format("not compared: no flutter onset in {:g}..{:g} m/s, both domains stable at every speed", v0, v1)
+                 : fmt::format("not compared: no flutter onset in {:g}..{:g} m/s, both domains unstable from {:g} m/s (start the speeds "
+                               "below the flutter speed to compare it)",
+                               v0, v1, first_unstable);
     return c;
 }
 

@@ -74,13 +74,12 @@ struct PylonValidationResult {
 };
 
 // The flutter-speed part of the acceptance: what was compared and whether it passed. Both domains with an
-// onset: compared, passed when |vf_time - vf_frequency| <= tolerance vf_frequency. Neither with an onset and both
-// stable (damping ratio > 0) at every speed of every mode: nothing to compare, passed (the damping ratios and
-// frequencies were compared). Otherwise (an onset in one domain only; or no onset while a mode is unstable,
-// e.g. every speed unstable): failed, `text` says why. A damping ratio the fit did not find (NaN) counts as
-// neither stable nor unstable: the stability cannot be stated, failed.
+// onset: compared, passed when |vf_time - vf_frequency| <= tolerance vf_frequency. An onset in one domain only:
+// failed. Neither with an onset: not compared (`text` says so, and whether both are stable at every speed or
+// unstable from some speed on), passed when the two domains agree on the stability (damping ratio > 0 or <= 0)
+// of every mode at every speed; failed when they differ or a whirl mode was not found (NaN).
 struct FlutterSpeedCheck {
-    bool compared = false;  // both onsets found
+    bool compared = false;  // both onsets found (otherwise the flutter speed is not compared)
     bool passed = false;
     double rel_difference = 0;  // |vf_time - vf_frequency| / vf_frequency when compared (NaN otherwise)
     std::string text;           // e.g. "time domain 141.20 m/s, TM 140.90 m/s (0.21 %)"
