@@ -73,6 +73,19 @@ struct PylonValidationResult {
     double vf_solver = 0, f_flutter_solver = 0;
 };
 
+// The flutter-speed part of the acceptance: what was compared and whether it passed. Both domains with an
+// onset: compared, passed when |vf_time - vf_frequency| <= tolerance vf_frequency. An onset in one domain only:
+// failed. Neither with an onset: not compared (`text` says so, and whether both are stable at every speed or
+// unstable from some speed on), passed when the two domains agree on the stability (damping ratio > 0 or <= 0)
+// of every mode at every speed; failed when they differ or a whirl mode was not found (NaN).
+struct FlutterSpeedCheck {
+    bool compared = false;  // both onsets found (otherwise the flutter speed is not compared)
+    bool passed = false;
+    double rel_difference = 0;  // |vf_time - vf_frequency| / vf_frequency when compared (NaN otherwise)
+    std::string text;           // e.g. "time domain 141.20 m/s, TM 140.90 m/s (0.21 %)"
+};
+FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tolerance);
+
 // Speeds strictly increasing. progress(done, total) after each speed (any thread; may be empty).
 PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                     const std::vector<double>& speeds, const PylonValidationSettings& s,
