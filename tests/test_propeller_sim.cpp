@@ -8,6 +8,7 @@
 #include "reference_propeller.hpp"
 
 #include <cmath>
+#include <thread>
 
 #include <Eigen/Dense>
 
@@ -136,4 +137,40 @@ TEST(PropellerSim, ModalBladeSteadyStateIsStaticFESolution) {
     }
     EXPECT_NEAR(ss.torque, 0.0, 1e-9);
     EXPECT_LT(ss.iterations, 10);
+}
+
+// The steady state is solved once per simulation object and is a value the runs start from, never a member that a
+// later solveSteady() rewrites under a concurrent simulate() (a data race before: solveSteady() re-solved into the
+// members that simulate() read outside the lock). Here solveSteady() is called on a const object while two pulse runs
+// of the same object are in flight: every steady state equals the first one, and both runs equal a run of a fresh
+// object bit for bit (Simbody's integration is deterministic; the runs share nothing mutable).
+TEST(PropellerSim, SteadyStateIsOneValueSharedByConcurrentRuns) {
+    SimSettings set;
+    set.blades = BladeModel::Modal;
+    set.n_modes = 3;
+    set.v = 100.0;
+    set.pitch_075 = 35 * kDegToRad;
+    set.threads = 1;
+    const HubMotion pulse = HubMotion::raisedCosine(4, 5e-4, 1.0 / 30);
+    const PropellerSimulation fresh(reference(), set);
+    const std::vector<HubLoadSample> ref = fresh.simulate(pulse, 0.05, 1e-3);
+    const PropellerSimulation shared(reference(), set);
+    std::vector<HubLoadSample> a, b;
+    std::thread ta([&] { a = shared.simulate(pulse, 0.05, 1e-3); });
+    std::thread tb([&] { b = shared.simulate(pulse, 0.05, 1e-3); });
+    std::vector<SteadyState> steady;
+    for (int i = 0; i < 20; ++i) steady.push_back(shared.solveSteady());
+    ta.join();
+    tb.join();
+    for (const SteadyState& s : steady) {
+        EXPECT_EQ(s.eta, steady.front().eta);
+        EXPECT_EQ(s.load, steady.front().load);
+    }
+    EXPECT_EQ(steady.front().eta, fresh.solveSteady().eta);
+    ASSERT_EQ(a.size(), ref.size());
+    ASSERT_EQ(b.size(), ref.size());
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+        EXPECT_EQ(a[k].load, ref[k].load) << k;
+        EXPECT_EQ(b[k].load, ref[k].load) << k;
+    }
 }

@@ -231,16 +231,24 @@ std::vector<double> solveIndependentRoots(const std::function<void(const std::ve
 
 // ------------------------------------------------------------------------------------------------
 
+// The steady state and what the runs start from: computed once (PropellerSimulation::steady), never changed
+// afterwards, so that concurrent simulate(), linearize() and calcFrozenStaticLoads() calls read it without a lock.
+struct PropellerSimulation::Steady {
+    SteadyState state;              // what solveSteady() returns
+    std::vector<double> eta;        // modal: modal coordinates; chain: joint angles
+    std::vector<double> alpha;      // steady angle of attack per strip (reference of the unsteady-lift states)
+    std::vector<double> vi;         // Inflow::Momentum: frozen induced axial velocity per strip (m/s); else empty
+};
+
 struct PropellerSimulation::Impl {
     PropellerDefinition prop;
     SimSettings set;
     ModalBladeData data;
-    std::vector<double> eta_ss;     // modal: modal coordinates; chain: joint angles
-    std::vector<double> alpha_ss;   // steady angle of attack per strip (reference of the unsteady-lift states)
-    std::vector<double> vi_ss;      // Inflow::Momentum: frozen induced axial velocity per strip (m/s); else empty
     std::unique_ptr<ChainBladeData> chain;  // BladeModel::Chain
-    bool have_steady = false;
-    std::mutex steady_mutex;  // simulate() computes the steady state on first use
+    // the steady state: set once under steady_mutex (PropellerSimulation::steady), immutable afterwards
+    std::shared_ptr<const Steady> steady;
+    std::mutex steady_mutex;
+    Steady calcSteady() const;
     // plus_x is simulated as the mirror image: loads back to the real propeller
     void mirrorLoads(std::array<double, 6>& l) const {
         if (prop.rotation == RotationSense::PlusX)
@@ -248,9 +256,10 @@ struct PropellerSimulation::Impl {
     }
 };
 
-void PropellerSimulation::ensureSteady() const {
+const PropellerSimulation::Steady& PropellerSimulation::steady() const {
     std::lock_guard<std::mutex> lock(impl_->steady_mutex);
-    if (!impl_->have_steady) const_cast<PropellerSimulation*>(this)->solveSteady();
+    if (!impl_->steady) impl_->steady = std::make_shared<const Steady>(impl_->calcSteady());
+    return *impl_->steady;
 }
 
 PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const SimSettings& settings)
@@ -269,11 +278,7 @@ PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const 
     impl_->set = settings;
     const int n = settings.blades == BladeModel::Modal ? settings.n_modes : 0;
     impl_->data = buildModalBlade(prop.blade, prop.aero, prop.collectiveFor(settings.pitch_075), prop.omega, n);
-    impl_->eta_ss.assign(n, 0.0);
-    if (settings.blades == BladeModel::Chain) {
-        impl_->chain = std::make_unique<ChainBladeData>(prepareChainBlade(prop, settings));
-        impl_->eta_ss.assign(3 * settings.n_segments, 0.0);
-    }
+    if (settings.blades == BladeModel::Chain) impl_->chain = std::make_unique<ChainBladeData>(prepareChainBlade(prop, settings));
 }
 
 PropellerSimulation::~PropellerSimulation() = default;
@@ -281,16 +286,21 @@ const SimSettings& PropellerSimulation::settings() const { return impl_->set; }
 double PropellerSimulation::bladesPolarInertia() const { return impl_->prop.n_blades * impl_->data.inertia[2][2]; }
 const PropellerDefinition& PropellerSimulation::propeller() const { return impl_->prop; }
 
-SteadyState PropellerSimulation::solveSteady() {
-    Impl& m = *impl_;
+SteadyState PropellerSimulation::solveSteady() const { return steady().state; }
+
+PropellerSimulation::Steady PropellerSimulation::Impl::calcSteady() const {
+    const Impl& m = *this;
     const int n = m.data.n_modes;
-    SteadyState out;
+    Steady st;
+    SteadyState& out = st.state;
+    // the first guess: the undeformed blade (chain: every joint at zero)
+    st.eta.assign(m.chain ? 3 * m.set.n_segments : n, 0.0);
     // the steady state is the same for every blade (axial flow): solve on blade 0 alone
     const ChainBladeData* cd = m.chain.get();
     PropellerSystem bs(m.prop, m.data, m.set, {0}, HubMotion::none(), std::vector<double>(n, 0.0), cd);
     State& s = bs.state;
     const bool momentum = m.set.inflow == Inflow::Momentum;
-    m.vi_ss.clear();
+    st.vi.clear();
     if (momentum) bs.setInducedVelocity(std::vector<double>(m.data.strips.size(), 0.0));
     bs.system.prescribe(s);  // prescribed q, u at the state's time (the integrators do this themselves)
     bs.system.realize(s, Stage::Velocity);
@@ -308,13 +318,13 @@ SteadyState PropellerSimulation::solveSteady() {
             ftol = std::max(1e-12, 1e-11 * f0);
         }
         const NonlinearResult nr = solveNonlinear(residual, eta0, ftol, "steady state of the modal blade");
-        m.eta_ss = nr.x;
+        st.eta = nr.x;
         out.iterations += nr.iterations;
         out.residual = nr.residual;
     };
     if (cd) {  // chain: Newton on the joint angles, residual = joint accelerations at zero joint speeds
-        const NonlinearResult nr = bs.prop->chain.front()->solveEquilibrium(bs.system, s, m.eta_ss);
-        m.eta_ss = nr.x;
+        const NonlinearResult nr = bs.prop->chain.front()->solveEquilibrium(bs.system, s, st.eta);
+        st.eta = nr.x;
         out.iterations = nr.iterations;
         out.residual = nr.residual;
         // the isolated chain blade's state matrix at its equilibrium (see SteadyState)
@@ -341,8 +351,8 @@ SteadyState PropellerSimulation::solveSteady() {
         bool converged = false;
         double dv = 0;
         for (int it = 1; it <= max_outer && !converged; ++it) {
-            if (n > 0) solveEta(m.eta_ss);
-            const std::vector<double>& eta = m.eta_ss;
+            if (n > 0) solveEta(st.eta);
+            const std::vector<double>& eta = st.eta;
             auto g = [&](const std::vector<double>& v, std::vector<double>& r) {
                 f.setInducedVelocity(v);
                 const auto ev = f.evaluate(s, eta, zero, true);
@@ -365,8 +375,8 @@ SteadyState PropellerSimulation::solveSteady() {
                                     "modal-equilibrium iteration did not converge in {} iterations (last change of v_i "
                                     "{:.3g} m/s)",
                                     V, m.set.pitch_075 * kRadToDeg, max_outer, dv));
-        if (n > 0) solveEta(m.eta_ss);  // the equilibrium at the final induced velocities
-        m.vi_ss = vi;
+        if (n > 0) solveEta(st.eta);  // the equilibrium at the final induced velocities
+        st.vi = vi;
         double sw = 0;
         for (std::size_t i = 0; i < ns; ++i) {
             const double w = strips[i].geom.r * strips[i].geom.width;  // annulus area / 2 pi
@@ -385,7 +395,7 @@ SteadyState PropellerSimulation::solveSteady() {
         }
         for (int j = 0; j < N2; ++j) {
             const double h = 1e-6;
-            std::vector<double> ep = m.eta_ss, em = m.eta_ss, dp = zero, dm = zero;
+            std::vector<double> ep = st.eta, em = st.eta, dp = zero, dm = zero;
             if (j < n) {
                 ep[j] += h;
                 em[j] -= h;
@@ -397,18 +407,17 @@ SteadyState PropellerSimulation::solveSteady() {
             for (int k = 0; k < n; ++k) out.blade_state_matrix[static_cast<std::size_t>(n + k) * N2 + j] = (ap[k] - am[k]) / (2 * h);
         }
     }
-    m.alpha_ss.clear();  // steady angles of attack: the reference of the unsteady-lift lag states
+    st.alpha.clear();  // steady angles of attack: the reference of the unsteady-lift lag states
     if (!cd)
-        for (const auto& st : bs.prop->force.front()->evaluate(s, m.eta_ss, std::vector<double>(n, 0.0), true).strips)
-            m.alpha_ss.push_back(st.alpha);
-    m.have_steady = true;
-    out.eta = m.eta_ss;
+        for (const auto& strip : bs.prop->force.front()->evaluate(s, st.eta, std::vector<double>(n, 0.0), true).strips)
+            st.alpha.push_back(strip.alpha);
+    out.eta = st.eta;
     // loads: N identical blades in axial flow, all in one system
     std::vector<int> all(m.prop.n_blades);
     for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
-    PropellerSystem b(m.prop, m.data, m.set, all, HubMotion::none(), m.eta_ss, cd);
-    b.setAlphaRef(m.alpha_ss);
-    b.setInducedVelocity(m.vi_ss);
+    PropellerSystem b(m.prop, m.data, m.set, all, HubMotion::none(), st.eta, cd);
+    b.setAlphaRef(st.alpha);
+    b.setInducedVelocity(st.vi);
     b.system.prescribe(b.state);
     b.system.realize(b.state, Stage::Acceleration);
     std::array<double, 6> load = b.hubLoads(b.state);
@@ -416,9 +425,9 @@ SteadyState PropellerSimulation::solveSteady() {
         out.strips = b.prop->chain.front()->strips(b.state);
         out.tip = b.prop->chain.front()->tip(b.state);
     } else {
-        out.strips = b.prop->force.front()->evaluate(b.state, m.eta_ss, std::vector<double>(n, 0.0), true).strips;
+        out.strips = b.prop->force.front()->evaluate(b.state, st.eta, std::vector<double>(n, 0.0), true).strips;
     }
-    m.mirrorLoads(load);
+    mirrorLoads(load);
     out.load = load;
     out.thrust = load[0];
     out.torque = -rotationSign(m.prop.rotation) * load[3];
@@ -428,16 +437,16 @@ SteadyState PropellerSimulation::solveSteady() {
         out.stalled = out.stalled || st.at_cl_max;
     }
     for (int k = 0; k < n; ++k) {
-        out.tip[0] += m.data.tip_flap[k] * m.eta_ss[k];
-        out.tip[1] += m.data.tip_lag[k] * m.eta_ss[k];
-        out.tip[2] += m.data.tip_torsion[k] * m.eta_ss[k];
+        out.tip[0] += m.data.tip_flap[k] * st.eta[k];
+        out.tip[1] += m.data.tip_lag[k] * st.eta[k];
+        out.tip[2] += m.data.tip_torsion[k] * st.eta[k];
     }
-    return out;
+    return st;
 }
 
 std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::array<double, 6>& q, int n_azimuth) const {
     const Impl& m = *impl_;
-    ensureSteady();
+    const Steady& st = steady();
     if (n_azimuth < 1) throw Error("calcFrozenStaticLoads: need n_azimuth >= 1");
     HubMotion hm;
     hm.eval = [q](double, double qq[6], double qd[6], double qdd[6]) {
@@ -448,9 +457,9 @@ std::array<double, 6> PropellerSimulation::calcFrozenStaticLoads(const std::arra
     };
     std::vector<int> all(m.prop.n_blades);
     for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
-    PropellerSystem b(m.prop, m.data, m.set, all, hm, m.eta_ss, m.chain.get());
-    b.setAlphaRef(m.alpha_ss);
-    b.setInducedVelocity(m.vi_ss);
+    PropellerSystem b(m.prop, m.data, m.set, all, hm, st.eta, m.chain.get());
+    b.setAlphaRef(st.alpha);
+    b.setInducedVelocity(st.vi);
     std::array<double, 6> avg{};
     const double passage = 2 * Pi / (m.prop.n_blades * m.prop.omega);
     for (int i = 0; i < n_azimuth; ++i) {
@@ -718,7 +727,7 @@ PeriodicLinearization PropellerSimulation::linearize(int n_azimuth) const {
     const Impl& m = *impl_;
     constexpr int H = PeriodicLinearization::kMaxHarmonic;
     if (n_azimuth < 2 * H + 3) throw Error(fmt::format("linearize: need n_azimuth >= {} (got {})", 2 * H + 3, n_azimuth));
-    ensureSteady();
+    const Steady& st = steady();
     // the hub input u = (q, q', q'') at the instant evaluated: a constant "motion" that returns it
     auto input = std::make_shared<std::array<double, 18>>();
     HubMotion hm;
@@ -731,9 +740,9 @@ PeriodicLinearization PropellerSimulation::linearize(int n_azimuth) const {
     };
     std::vector<int> all(m.prop.n_blades);
     for (int k = 0; k < m.prop.n_blades; ++k) all[k] = k;
-    PropellerSystem b(m.prop, m.data, m.set, all, hm, m.eta_ss, m.chain.get());
-    b.setAlphaRef(m.alpha_ss);
-    b.setInducedVelocity(m.vi_ss);
+    PropellerSystem b(m.prop, m.data, m.set, all, hm, st.eta, m.chain.get());
+    b.setAlphaRef(st.alpha);
+    b.setInducedVelocity(st.vi);
     State& s = b.state;
     const Vector y0 = s.getY();  // the steady state: chain joints at their equilibrium, zero speeds, z = 0
     // the free entries of Y, each once (FreeStates, unscaled): the chain joints' angles and speeds, then the z states
@@ -872,7 +881,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                                                          double t_first, SimulationStats* stats) const {
     const Impl& m = *impl_;
     if (!(dt_out > 0) || !(t_end >= 0)) throw Error("simulate: need dt_out > 0 and t_end >= 0");
-    ensureSteady();  // the run starts from the steady state
+    const Steady& st = steady();  // the run starts from the steady state
     const ChainBladeData* cd = m.chain.get();
     if (!(t_first >= 0) || t_first > t_end) throw Error("simulate: need 0 <= t_first <= t_end");
     const int ns = static_cast<int>(std::floor((t_end - t_first) / dt_out + 1e-9)) + 1;
@@ -888,9 +897,9 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
     std::mutex stats_mutex;
     auto runGroup = [&](int g) {
         try {
-            PropellerSystem b(m.prop, m.data, m.set, groups[g], motion, m.eta_ss, cd);
-            b.setAlphaRef(m.alpha_ss);
-            b.setInducedVelocity(m.vi_ss);
+            PropellerSystem b(m.prop, m.data, m.set, groups[g], motion, st.eta, cd);
+            b.setAlphaRef(st.alpha);
+            b.setInducedVelocity(st.vi);
             const bool first = groups[g].front() == 0;
             auto sample = [&](const State& s, int i) {
                 HubLoadSample& hs = per[g][i];

@@ -197,10 +197,12 @@ public:
 
     // Equilibrium in the rotating frame, by Newton (SUNDIALS KINSOL) on the modal accelerations; with
     // Inflow::Momentum together with the strips' induced velocities (alternating fixed-point iterations).
-    SteadyState solveSteady();
+    // Solved once per object, on the first call of this or of simulate(), linearize(), calcFrozenStaticLoads()
+    // (thread-safe), and never changed afterwards: every call returns that one steady state.
+    SteadyState solveSteady() const;
     // Time history from the steady state under prescribed hub motion, loads sampled
     // every dt_out (solves the steady state on first use). Thread-safe: several simulate() calls may run
-    // concurrently on one object.
+    // concurrently on one object, with each other and with solveSteady().
     // Samples at t_first + i dt_out <= t_end (t_first = dt_out / 2 keeps samples off the pulse edges, where the
     // raised cosine's acceleration jumps: the midpoint rule then integrates the DFT exactly across them).
     // stats: if given, the integrator's work is written there.
@@ -218,7 +220,8 @@ public:
     PeriodicLinearization linearize(int n_azimuth = 8) const;
 
 private:
-    void ensureSteady() const;  // solveSteady() once, thread-safe
+    struct Steady;
+    const Steady& steady() const;  // the steady state, solved on first use (thread-safe), immutable afterwards
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
