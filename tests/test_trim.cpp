@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "whirl/error.hpp"
+#include "whirl/roots.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/modal_blade.hpp"
 #include "whirl/sim/trim.hpp"
@@ -96,6 +97,41 @@ TEST(Trim, UnreachableTrimAndBadSettingsFailClearly) {
     none.n_blades = 0;
     EXPECT_THROW(PropellerSimulation(none, SimSettings{}), Error);
     EXPECT_THROW(trimPropeller(p, rigid(0.0), TrimLaw::Windmill, op, 142.0), Error);
+}
+
+// A failed evaluation is never a root: the trim's pitch search (whirl/roots.hpp, TOMS 748) gets an exception of its
+// residual (the steady state could not be solved) back unchanged. Before, findRoot caught it and returned x = 0 "not
+// converged", and the trim went on at pitch 0 rad, flagged only by trim/converged = 0 in the TM file.
+TEST(Trim, FailedEvaluationsAndUnconvergedTrimsAreErrorsNotPitches) {
+    int calls = 0;
+    auto residual = [&](double x) {
+        ++calls;
+        if (x > 0.2 && x < 0.8) throw Error("steady state of the modal blade: KINSOL failed");  // inside the bracket only
+        return x - 0.5;
+    };
+    try {
+        findRoot(residual, 0.0, 1.0, -0.5, 0.5);
+        FAIL() << "a root search whose residual threw returned a result";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("KINSOL failed"), std::string::npos) << e.what();
+    }
+    EXPECT_GT(calls, 0);
+    EXPECT_THROW(findRootFrom(residual, 0.9, -0.05, 0.0, 1.0), Error);  // the bracket search as well
+    // a trim whose pitch search did not converge is refused where its pitch would be used (identification, validation)
+    TrimPoint tp;
+    tp.v = 142.0;
+    tp.law = TrimLaw::Power;
+    tp.pitch_075 = 0.61;
+    EXPECT_EQ(trimmedPitch(tp), 0.61);
+    tp.converged = false;
+    tp.message = "bracket closed on a sign change with residual 1e4: a pole or a jump, not a root";
+    try {
+        trimmedPitch(tp);
+        FAIL() << "an unconverged trim's pitch was used";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        for (const char* k : {"trim 'power'", "V = 142", "did not converge", "a pole or a jump"}) EXPECT_NE(m.find(k), std::string::npos) << m;
+    }
 }
 
 TEST(ModalBladeInSimbody, FreeVibrationFrequencyEqualsFE) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 
 namespace whirl {
@@ -41,8 +42,17 @@ RootResult findRoot(const std::function<double(double)>& f, double a, double b, 
     r.bracketed = true;
     bool nonfinite = false;
     double xbad = 0.0;
+    // an exception of f is an error of the caller's evaluation, not a "no root": it leaves the solver and is
+    // rethrown unchanged (only Boost's own errors become a result with a message)
+    std::exception_ptr thrown;
     auto g = [&](double x) {
-        const double y = f(x);
+        double y;
+        try {
+            y = f(x);
+        } catch (...) {
+            thrown = std::current_exception();
+            throw;
+        }
         if (!std::isfinite(y)) {
             nonfinite = true;
             xbad = x;
@@ -58,8 +68,12 @@ RootResult findRoot(const std::function<double(double)>& f, double a, double b, 
     try {
         ab = boost::math::tools::toms748_solve(g, a, b, fa, fb, tol, it);
     } catch (const std::exception& e) {
+        if (thrown) std::rethrow_exception(thrown);
         r.message = e.what();
         return r;
+    } catch (...) {
+        if (thrown) std::rethrow_exception(thrown);
+        throw;
     }
     r.iterations = static_cast<int>(it);
     if (nonfinite) {

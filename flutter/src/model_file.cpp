@@ -195,6 +195,11 @@ const Schema& attachmentSchema() {
                   "model tm: accept a TM identified at another air density than flutter.rho (relative difference > 1e-9); "
                   "recorded in the checks")
             .def(false);
+        s.boolean("accept_unconverged_trim",
+                  "model tm: use a TM whose trim did not converge at some speed (trim/converged = 0 in the TM file): those "
+                  "speeds' TMs belong to a pitch that is no trim; without this key such a TM file is refused. Recorded in "
+                  "the checks and warned")
+            .def(false);
         s.boolean("frequency_extrapolation", "model tm: hold the end values outside the TM's frequency range").def(false);
         s.choice("mask", {"none", "mask1", "mask2", "mask3"},
                  "model tm: thesis §4.1.4 masks of the axial DOFs x, phi: mask1 zeroes their rows and columns; mask2 keeps "
@@ -520,11 +525,25 @@ std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& inf
     if (mirror) tm::flipRotationSense(t);
     sense = senseOf(t.rotation);
     omega = t.omega;
+    // a TM of a trim that did not converge is refused unless the attachment accepts it explicitly
+    std::string unconverged;
     for (std::size_t iv = 0; iv < t.trim_converged.size() && iv < t.V.size(); ++iv)
-        if (!(t.trim_converged[iv] == 1.0))
-            info.input_warnings.push_back(fmt::format("TM file {}: the trim at V = {:.6g} m/s did not converge (trim/converged = "
-                                                      "{:g}); results that use this speed are not converged",
-                                                      file, t.V[iv], t.trim_converged[iv]));
+        if (!(t.trim_converged[iv] == 1.0)) unconverged += fmt::format("{}{:.6g}", unconverged.empty() ? "" : ", ", t.V[iv]);
+    if (!unconverged.empty()) {
+        if (!a.boolean("accept_unconverged_trim"))
+            a.fail("tm_file",
+                   fmt::format("the trim did not converge at V = {} m/s (trim/converged = 0): those TMs belong to a blade pitch "
+                               "that is no trim; identify them again, or set accept_unconverged_trim: true to use them",
+                               unconverged),
+                   file);
+        info.checks.push_back(fmt::format("trim/converged: 0 at V = {} m/s (accept_unconverged_trim: true)", unconverged));
+        info.input_warnings.push_back(fmt::format("TM file {}: the trim at V = {} m/s did not converge (trim/converged = 0; "
+                                                  "allowed by accept_unconverged_trim); results that use these speeds are not "
+                                                  "converged",
+                                                  file, unconverged));
+    } else if (!t.trim_converged.empty()) {
+        info.checks.push_back("trim/converged: 1 at every speed");
+    }
     // the common TM operations: units to SI (thesis Eq. 4.5-4.6), the attachment's mask (§4.1.4)
     tm::convertUnits(t, "SI");
     const int mask = tm::maskNumber(a.text("mask"));
@@ -731,6 +750,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
         if (!a.boolean("structure_carries_propeller_mass") && info.model != "tm")
             a.fail("structure_carries_propeller_mass", "is checked against a TM file's mass_removed; used only with model tm");
         if (a.has("allow_rho_mismatch") && info.model != "tm") a.fail("allow_rho_mismatch", "used only with model tm");
+        if (a.has("accept_unconverged_trim") && info.model != "tm") a.fail("accept_unconverged_trim", "used only with model tm");
         // hub modes in the node's axes (SI: m, rad), then in P
         MatXd phi = nas ? MatXd(nastranHubModes[ip]) : matrixOrFile(a, "hub_modes", true, 6, n);
         if (!nas) phi.topRows(3) *= lFactor;

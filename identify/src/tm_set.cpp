@@ -92,19 +92,16 @@ PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv) {
     if (iv >= c.v.size()) throw Error("identifyConfigPoint: speed index out of range");
     const double V = c.v[iv];
     double pitch = c.pitch_075;
-    bool trim_converged = true;
     if (!c.trim.empty()) {
         sim::SimSettings s = c.set.sim;
         s.pitch_075 = 0;  // the trim's own first guess: the same for every speed (order-independent)
-        const sim::TrimPoint tp = sim::trimPropeller(c.prop, s, sim::parseTrimLaw(c.trim), c.prop.operating, V);
-        pitch = tp.pitch_075;
-        trim_converged = tp.converged;
+        // a failed trim stops the point (and the identification) with its error: never identified at a pitch that
+        // is not a trim
+        pitch = sim::trimmedPitch(sim::trimPropeller(c.prop, s, sim::parseTrimLaw(c.trim), c.prop.operating, V));
     }
     IdentifySettings set = c.set;
     set.linearity = c.linearityAt(iv);
-    PointTM p = identifyPoint(c.prop, set, V, pitch);
-    p.trim_converged = trim_converged;
-    return p;
+    return identifyPoint(c.prop, set, V, pitch);
 }
 
 tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<PointTM>& pts) {

@@ -122,12 +122,21 @@ TrimPoint trimPropeller(const PropellerDefinition& prop, const SimSettings& base
     if (!(base.rho > 0)) throw Error(fmt::format("trim: air density must be > 0 (got {:g} kg/m^3)", base.rho));
     const double target = trimTarget(law, op, v, base.rho);
     int evals = 0;
+    // a steady state that fails ends the trim with an error naming the pitch (the root search never takes a
+    // failed evaluation for a root, whirl/roots.hpp)
     auto eval = [&](double pitch, SteadyState* keep = nullptr) {
         SimSettings set = base;
         set.v = v;
         set.pitch_075 = pitch;
-        PropellerSimulation sim(prop, set);
-        SteadyState s = sim.solveSteady();
+        SteadyState s;
+        try {
+            const PropellerSimulation sim(prop, set);
+            s = sim.solveSteady();
+        } catch (const Error& e) {
+            throw Error(fmt::format("trim '{}' at V = {:.4g} m/s failed: the steady state at the blade pitch {:.4f} deg (0.75 R) "
+                                    "could not be solved: {}",
+                                    toString(law), v, pitch * kRadToDeg, e.what()));
+        }
         ++evals;
         const double r = residualOf(law, s, target);
         if (keep) *keep = s;
@@ -190,6 +199,15 @@ TrimPoint trimPropeller(const PropellerDefinition& prop, const SimSettings& base
                      tp.steady.max_abs_cl);
     checkBlade(tp);
     return tp;
+}
+
+double trimmedPitch(const TrimPoint& tp) {
+    if (!tp.converged)
+        throw Error(fmt::format("trim '{}' at V = {:.4g} m/s did not converge ({}; pitch {:.6f} deg, residual {:.3g}): a pitch that "
+                                "is not a trim is not used; check the trim's target and the blade pitch range (whirl trim reports "
+                                "the reachable values)",
+                                toString(tp.law), tp.v, tp.message, tp.pitch_075 * kRadToDeg, tp.residual));
+    return tp.pitch_075;
 }
 
 }  // namespace whirl::sim

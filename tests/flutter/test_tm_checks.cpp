@@ -211,3 +211,26 @@ TEST(TmChecks, TabulatedPropellerInterpolatesInVAsTheTmOperation) {
         }
     }
 }
+
+// A TM point from a trim that did not converge (trim/converged = 0, e.g. written before the identification refused
+// such trims) is never used by a flutter solve without the attachment's explicit key accept_unconverged_trim: true;
+// with it the speeds are named in the checks and the warnings.
+TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.trim_converged = {1.0, 0.0};
+    const std::string f = write("unconverged_trim.h5", t);
+    expectInputError(model(f, ""), "propellers[0].tm_file",
+                     {"trim did not converge at V = 142 m/s", "trim/converged = 0", "accept_unconverged_trim: true", "unconverged_trim.h5"});
+    const ModalModelFile ok = parseModalModelText(model(f, "    accept_unconverged_trim: true\n"), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(ok.propellers[0], "trim/converged: 0 at V = 142 m/s (accept_unconverged_trim: true)"));
+    ASSERT_EQ(ok.propellers[0].input_warnings.size(), 1u);
+    EXPECT_NE(ok.propellers[0].input_warnings[0].find("did not converge"), std::string::npos);
+    t.trim_converged = {1.0, 1.0};
+    const ModalModelFile conv = parseModalModelText(model(write("converged_trim.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(conv.propellers[0], "trim/converged: 1 at every speed"));
+    // the key belongs to TM attachments only
+    const std::string hr = "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
+                           "    model: none\n    added_polar_inertia: 1\n    omega: 5\n    accept_unconverged_trim: true\n"
+                           "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
+    expectInputError(hr, "propellers[0].accept_unconverged_trim", {"used only with model tm"});
+}

@@ -169,7 +169,7 @@ PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const 
         if (!s.trim.empty()) {
             sim::SimSettings b = s.sim;
             b.pitch_075 = 0;  // the trim's own first guess (order-independent)
-            pitch = sim::trimPropeller(prop, b, sim::parseTrimLaw(s.trim), prop.operating, V).pitch_075;
+            pitch = sim::trimmedPitch(sim::trimPropeller(prop, b, sim::parseTrimLaw(s.trim), prop.operating, V));
         }
         pt.pitch_075 = pitch;
         identify::IdentifySettings is;

@@ -29,6 +29,8 @@ struct RootOptions {
 
 // Root of f in [a, b] with f(a) and f(b) of opposite sign (fa, fb given: no re-evaluation).
 // A zero at an end point is returned at once. Without a sign change: bracketed = false.
+// An exception thrown by f propagates to the caller unchanged (both functions): a failed evaluation is never
+// a root, and no estimate is returned for it.
 RootResult findRoot(const std::function<double(double)>& f, double a, double b, double fa, double fb,
                     const RootOptions& opt = {});
 

@@ -90,7 +90,9 @@ sim::HubMotion pulseMotion(const PulseSettings& ps, int dof, double amplitude);
 
 struct PointTM {
     double v = 0, pitch_075 = 0;
-    bool trim_converged = true;                // the trim's pitch search converged (true: no trim, pitch given)
+    // the trim's pitch search converged: always true for an identified point (a trim that did not converge stops the
+    // point, sim::trimmedPitch); TM files keep it per speed (trim/converged), where flutter checks it
+    bool trim_converged = true;
     sim::SteadyState steady;
     sim::BladeStability blade_alone;           // the isolated blade at this operating point (modal blades)
     std::vector<double> freq;                  // Hz

@@ -50,9 +50,17 @@ struct TrimPoint {
 double trimTarget(TrimLaw law, const OperatingDefinition& op, double v, double rho);
 
 // Trim at speed v; `base` gives the blade model, density and accuracies (its pitch is the first guess
-// when non-zero). Throws whirl::Error naming the law, the speed and the reachable range when it fails.
+// when non-zero). Throws whirl::Error naming the law, the speed and the reachable range when the target cannot
+// be reached, and naming the pitch when a steady state on the way fails. A pitch search that ends without
+// convergence returns converged = false (reported by `whirl trim`; trimmedPitch refuses it).
 TrimPoint trimPropeller(const PropellerDefinition& prop, const SimSettings& base, TrimLaw law,
                         const OperatingDefinition& op, double v);
+
+// The pitch of a trim for a computation that uses it (identification, validation): tp.pitch_075 when the pitch
+// search converged, else whirl::Error naming the law, the speed and the reason. A trim that did not converge is
+// never used: its pitch is not a trim. (A steady state that fails during the pitch search is already an error of
+// trimPropeller.)
+double trimmedPitch(const TrimPoint& tp);
 
 // Steady state at a given pitch (no trim), with the coefficients filled.
 TrimPoint steadyAtPitch(const PropellerDefinition& prop, const SimSettings& base, double v, double pitch_075);
