@@ -106,7 +106,12 @@ void SweepPlan::compute(std::size_t k) const {
     const Point& p = points_[k];
     ConfigSpec one = specs_[p.c];
     one.set.threads = 1;  // parallel over the points
-    const PointTM pt = identifyConfigPoint(one, p.iv);
+    PointTM pt;
+    try {  // a point that fails (e.g. its trim) stops the sweep, naming it; the points finished so far are kept
+        pt = identifyConfigPoint(one, p.iv);
+    } catch (const Error& e) {
+        throw Error(fmt::format("sweep: point {}: {}", what(k), e.what()));
+    }
     tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
     t.inputs = p.key;
     tm::writeTmFile(path(k), t);

@@ -22,59 +22,22 @@ LinearityCheck parseLinearityCheck(const std::string& s) {
 const char* toString(LinearityCheck l) { return l == LinearityCheck::None ? "none" : l == LinearityCheck::One ? "one" : "all"; }
 
 namespace {
-std::string describeCommon(const ConfigSpec& c) {
-    const sim::PropellerDefinition& prop = c.prop;
-    const IdentifySettings& set = c.set;
-    const sim::SimSettings& s = set.sim;
-    const PulseSettings& p = set.pulse;
-    std::string d = fmt::format("blades {}", sim::toString(s.blades));
-    if (s.blades == sim::BladeModel::Modal) d += fmt::format(" n_modes {}", s.n_modes);
-    if (s.blades == sim::BladeModel::Chain) d += fmt::format(" n_segments {}", s.n_segments);
-    if (set.method == TmMethod::Linear) {  // no pulse runs: the frequency bins of the pulse record, the linearisation
-        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; eta_unit {:.17g}, alpha_unit {:.17g}",
-                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", s.eta_unit, s.alpha_unit);
-        d += fmt::format("; method linear: the model linearised about the steady state by central differences at {} azimuths "
-                         "per revolution, its transfer function on the FFT bins of a record of {} widths 1/f_max, f_max {:.17g} "
-                         "Hz, {} samples per width",
-                         set.linear_azimuths, p.record_widths, p.f_max, p.samples_per_width);
-    } else {
-        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; {} accuracy {:.17g}, eta_unit {:.17g}, "
-                         "alpha_unit {:.17g}, {}",
-                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off",
-                         s.step == sim::StepPolicy::Bdf ? "CVODE BDF" : "RK-Merson", identificationAccuracy(s), s.eta_unit, s.alpha_unit,
-                         s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
-                         : s.step == sim::StepPolicy::Bdf  ? "BDF steps, exact stops at the pulse edges, samples by CVODE's interpolant"
-                                                           : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
-        d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
-                         toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
-        d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
-                                                                     : "; pulse runs minus the steady loads (no reference run)";
-        if (set.cross_check)
-            d += fmt::format("; cross-checked against the linear method ({} azimuths per revolution)", set.linear_azimuths);
-    }
-    d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
-    if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
-    else d += fmt::format("; trim {}", c.trim);
-    d += fmt::format("; propeller {} blades, rotation {}, omega {:.17g} rad/s, extra polar inertia {:.17g} kg m^2; aero "
-                     "cl_alpha {:.17g} cl_max {:.17g} cd_min {:.17g} n_strips {}",
-                     prop.n_blades, toString(prop.rotation), prop.omega, prop.extra_polar_inertia, prop.aero.cl_alpha,
-                     prop.aero.cl_max, prop.aero.cd_min, prop.aero.n_strips);
-    d += "; model text " + hashText(prop.text);
-    return d;
+// the inputs every point of the set shares, generated from the field tables (whirl/fields.hpp)
+std::string describeCommon(const ConfigSpec& c, int numerics_version) {
+    return fmt::format("whirl identification inputs, numerics version {}, TM format {}; {}", numerics_version, tm::kFormatVersion,
+                       fields::keyText(c));
 }
 }  // namespace
 
-std::string ConfigSpec::describe() const {
-    // (the linearity check is a pulse run: no input of the linear method)
-    std::string d = describeCommon(*this) + (set.method == TmMethod::Linear ? std::string("; V")
-                                                                              : fmt::format("; linearity {}; V", toString(linearity)));
+std::string ConfigSpec::describe(int numerics_version) const {
+    std::string d = describeCommon(*this, numerics_version) + fmt::format("; linearity {}; V", toString(linearity));
     for (double x : v) d += fmt::format(" {:.17g}", x);
     return d + " m/s";
 }
 
-std::string ConfigSpec::pointInputs(std::size_t iv) const {
-    if (set.method == TmMethod::Linear) return describeCommon(*this) + fmt::format("; point V {:.17g} m/s", v.at(iv));
-    return describeCommon(*this) + fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
+std::string ConfigSpec::pointInputs(std::size_t iv, int numerics_version) const {
+    return describeCommon(*this, numerics_version) +
+           fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
 }
 
 std::string ConfigSpec::inputsHash() const { return hashText(describe()); }

@@ -731,7 +731,7 @@ TEST_F(Help, IdentifyStepPolicyIsRecorded) {
     EXPECT_LT(json::parse(a.out)["points"][0]["linear_deviation"].get<double>(), 1e-3) << a.out;
     const Result i = run({"tm", "info", f.string()});
     ASSERT_EQ(i.code, 0) << i;
-    EXPECT_NE(json::parse(i.out)["inputs"].get<std::string>().find("CVODE BDF accuracy"), std::string::npos) << i.out;
+    EXPECT_NE(json::parse(i.out)["inputs"].get<std::string>().find("set.sim.step bdf"), std::string::npos) << i.out;
     const Result b = run({"identify", prop, "--trim", "windmill", "--v", "142", "--step", "rk4", "--out", (tmp.path() / "x.h5").string()});
     EXPECT_EQ(b.code, 2) << b;
     EXPECT_NE(b.err.find("--step"), std::string::npos) << b;

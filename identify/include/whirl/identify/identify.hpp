@@ -41,6 +41,12 @@ struct PulseSettings {
     double dt() const { return width() / samples_per_width; }
     int samples() const { return samples_per_width * record_widths + 1; }
     double record() const { return dt() * (samples() - 1); }
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {  // every field, once (whirl/fields.hpp: the generated keys)
+        using fields::Role;
+        v("shape", s.shape, Role::Input); v("f_max", s.f_max, Role::Input); v("amplitude", s.amplitude, Role::Input);
+        v("samples_per_width", s.samples_per_width, Role::Input); v("record_widths", s.record_widths, Role::Input);
+    }
 };
 
 // The identification's default simulation settings: sim::SimSettings with accuracy 1e-4 (free stepping). Against
@@ -83,6 +89,15 @@ struct IdentifySettings {
     // TmMethod::Pulse: also compute the linear method's TM of the same point and report the largest deviation
     // (PointTM::linear_deviation; warned above 1e-3), an independent check of the pulse identification
     bool cross_check = false;
+    // every field, once (whirl/fields.hpp: the generated keys); linearity is chosen per point (ConfigSpec::linearityAt)
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("method", s.method, Role::Input); v("sim", s.sim, Role::Input); v("pulse", s.pulse, Role::Input);
+        v("axial", s.axial, Role::Input); v("all_dofs", s.all_dofs, Role::Input); v("linearity", s.linearity, Role::PerPoint);
+        v("reference_run", s.reference_run, Role::Input); v("threads", s.threads, Role::Execution);
+        v("linear_azimuths", s.linear_azimuths, Role::Input); v("cross_check", s.cross_check, Role::Input);
+    }
 };
 
 // The hub motion of a pulse of the given shape in DOF `dof` (0..5).

@@ -19,6 +19,11 @@ enum class LinearityCheck { None, One, All };  // One: at the speed nearest V_D
 LinearityCheck parseLinearityCheck(const std::string& s);  // "none" | "one" | "all"; throws whirl::Error
 const char* toString(LinearityCheck l);
 
+// The version of the identification's numerics: part of every key of a TM set and of its points (ConfigSpec::describe,
+// pointInputs), so that a sweep never reuses point files that other numerics computed. Raise it with every change of
+// Whirl that changes a TM for the same inputs (strip model, integration, sampling, linearisation, trim, FFT).
+inline constexpr int kNumericsVersion = 1;
+
 struct ConfigSpec {
     std::string name;             // file stem of the TM file in a sweep
     std::string model_file;       // provenance
@@ -29,13 +34,25 @@ struct ConfigSpec {
     std::vector<double> v;        // m/s, strictly increasing
     LinearityCheck linearity = LinearityCheck::One;
 
-    // Canonical text of every input that determines the TMs (model text, scales, blade model, pulse,
-    // simulation, trim, speeds): recorded in the TM file and hashed for the sweep's cache.
-    std::string describe() const;
+    // every field, once (whirl/fields.hpp): the keys below are generated from this table and the tables of the
+    // settings structs it holds (PropellerDefinition, IdentifySettings with SimSettings and PulseSettings)
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("name", s.name, Role::Provenance); v("model_file", s.model_file, Role::Provenance);
+        v("prop", s.prop, Role::InputHashed); v("set", s.set, Role::Input); v("trim", s.trim, Role::Input);
+        v("pitch_075", s.pitch_075, Role::Input); v("v", s.v, Role::PerPoint); v("linearity", s.linearity, Role::PerPoint);
+    }
+
+    // Canonical text of every input that determines the TMs: the numerics version, the TM file format and every
+    // field of role Input (InputHashed: the propeller as the hash of all its fields and its model text), generated
+    // from the field tables, then the linearity check and the speeds. Recorded in the TM file and hashed for the
+    // sweep's cache.
+    std::string describe(int numerics_version = kNumericsVersion) const;
     std::string inputsHash() const;          // FNV-1a of describe()
-    // The key of one point: everything of describe() that determines speed iv's TM, i.e. without the other
-    // speeds (a point stays valid when speeds are added to the list).
-    std::string pointInputs(std::size_t iv) const;
+    // The key of one point: describe() without the other speeds (a point stays valid when speeds are added to the
+    // list), with the point's speed and whether it runs the linearity check.
+    std::string pointInputs(std::size_t iv, int numerics_version = kNumericsVersion) const;
     bool linearityAt(std::size_t iv) const;  // run the linearity check at speed index iv
 };
 

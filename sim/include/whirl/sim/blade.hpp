@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "whirl/conventions.hpp"
+#include "whirl/fields.hpp"
 #include "whirl/schema.hpp"
 
 namespace whirl::sim {
@@ -43,6 +44,22 @@ struct Station {
     Mat6 stiffness{};  // 6x6 in S about the pitch axis (strain order of conventions.hpp), unscaled
     Mat6 mass6{};      // 6x6 in S about the pitch axis, acting on [u; theta] velocities, unscaled
     int line = 0;      // line in the file
+    // every field, once (whirl/fields.hpp: the generated keys)
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("r", s.r, Role::Input); v("chord", s.chord, Role::Input); v("twist", s.twist, Role::Input);
+        v("thickness", s.thickness, Role::Input); v("pitch_axis", s.pitch_axis, Role::Input);
+        v("EA", s.EA, Role::Input); v("EI_flap", s.EI_flap, Role::Input); v("EI_lag", s.EI_lag, Role::Input);
+        v("GJ", s.GJ, Role::Input); v("GA_flap", s.GA_flap, Role::Input); v("GA_lag", s.GA_lag, Role::Input);
+        v("mass", s.mass, Role::Input); v("i_flap", s.i_flap, Role::Input); v("i_lag", s.i_lag, Role::Input);
+        v("cg_chord", s.cg_chord, Role::Input); v("cg_normal", s.cg_normal, Role::Input);
+        v("ea_chord", s.ea_chord, Role::Input); v("ea_normal", s.ea_normal, Role::Input);
+        v("sc_chord", s.sc_chord, Role::Input); v("sc_normal", s.sc_normal, Role::Input);
+        v("full_stiffness", s.full_stiffness, Role::Input); v("full_mass", s.full_mass, Role::Input);
+        v("stiffness", s.stiffness, Role::Input); v("mass6", s.mass6, Role::Input);
+        v("line", s.line, Role::Provenance);
+    }
 };
 
 struct BladeDefinition {
@@ -52,6 +69,13 @@ struct BladeDefinition {
     double k_scale = 1.0;        // multiplies every section stiffness
     double m_scale = 1.0;        // multiplies every section mass property
     double damping_ratio = 0.005;  // structural modal damping ratio of every blade mode
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {  // every field, once (whirl/fields.hpp)
+        using fields::Role;
+        v("source", s.source, Role::Provenance); v("stations", s.stations, Role::Input);
+        v("n_elements", s.n_elements, Role::Input); v("k_scale", s.k_scale, Role::Input); v("m_scale", s.m_scale, Role::Input);
+        v("damping_ratio", s.damping_ratio, Role::Input);
+    }
 
     double rootRadius() const { return stations.front().r; }
     double tipRadius() const { return stations.back().r; }
@@ -69,12 +93,24 @@ struct AeroDefinition {
     double cl_alpha = 2 * kPi;  // 1/rad
     double cl_max = 1.5;
     double cd_min = 0.15;
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {  // every field, once (whirl/fields.hpp)
+        using fields::Role;
+        v("n_strips", s.n_strips, Role::Input); v("cl_alpha", s.cl_alpha, Role::Input); v("cl_max", s.cl_max, Role::Input);
+        v("cd_min", s.cd_min, Role::Input);
+    }
 };
 
 struct HubDefinition {
     double mass = 0;                // kg
     double polar_inertia = 0;       // kg m^2 about x_P
     double transverse_inertia = 0;  // kg m^2 about y_P, z_P
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {  // every field, once (whirl/fields.hpp)
+        using fields::Role;
+        v("mass", s.mass, Role::Input); v("polar_inertia", s.polar_inertia, Role::Input);
+        v("transverse_inertia", s.transverse_inertia, Role::Input);
+    }
 };
 
 // Operating conditions and trim-law parameters (SPEC §4, thesis §3.1.3).
@@ -86,6 +122,13 @@ struct OperatingDefinition {
     double ramp_v0 = 0.2;           // x V_D
     double ramp_v1 = 0.35;          // x V_D
     double t_over_q = 0.2851;       // m^2
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {  // every field, once (whirl/fields.hpp)
+        using fields::Role;
+        v("v_dive", s.v_dive, Role::Input); v("rho", s.rho, Role::Input); v("p_max", s.p_max, Role::Input);
+        v("ramp_fraction", s.ramp_fraction, Role::Input); v("ramp_v0", s.ramp_v0, Role::Input); v("ramp_v1", s.ramp_v1, Role::Input);
+        v("t_over_q", s.t_over_q, Role::Input);
+    }
 };
 
 struct PropellerDefinition {
@@ -100,6 +143,18 @@ struct PropellerDefinition {
     BladeDefinition blade;
     AeroDefinition aero;
     OperatingDefinition operating;
+    // every field, once (whirl/fields.hpp); the model text is an input too (what the file says beyond the parsed
+    // fields: nothing, but a changed file is a changed model)
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("source", s.source, Role::Provenance); v("name", s.name, Role::Provenance);
+        v("description", s.description, Role::Provenance); v("text", s.text, Role::Input);
+        v("n_blades", s.n_blades, Role::Input); v("rotation", s.rotation, Role::Input); v("omega", s.omega, Role::Input);
+        v("nominal_pitch_075", s.nominal_pitch_075, Role::Input); v("extra_polar_inertia", s.extra_polar_inertia, Role::Input);
+        v("keep_polar_inertia", s.keep_polar_inertia, Role::Input); v("hub", s.hub, Role::Input); v("blade", s.blade, Role::Input);
+        v("aero", s.aero, Role::Input); v("operating", s.operating, Role::Input);
+    }
     double tipRadius() const { return blade.tipRadius(); }
     // collective pitch that gives blade angle `pitch_075` at 0.75 R
     double collectiveFor(double pitch_075) const { return pitch_075 - blade.twistAt(0.75 * tipRadius()); }

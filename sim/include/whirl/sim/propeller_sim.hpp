@@ -103,6 +103,16 @@ struct SimSettings {
                                 // System with all blades; the results do not depend on it beyond round-off)
     Inflow inflow = Inflow::None;  // axial induced velocity (see Inflow); None = the thesis' model
     StepPolicy step = StepPolicy::Free;  // integrator stepping (see StepPolicy)
+    // every field, once (whirl/fields.hpp: the generated keys); v and pitch_075 are each point's own
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("blades", s.blades, Role::Input); v("n_modes", s.n_modes, Role::Input); v("n_segments", s.n_segments, Role::Input);
+        v("v", s.v, Role::PerPoint); v("rho", s.rho, Role::Input); v("pitch_075", s.pitch_075, Role::PerPoint);
+        v("accuracy", s.accuracy, Role::Input); v("eta_unit", s.eta_unit, Role::Input);
+        v("unsteady_lift", s.unsteady_lift, Role::Input); v("alpha_unit", s.alpha_unit, Role::Input);
+        v("threads", s.threads, Role::Execution); v("inflow", s.inflow, Role::Input); v("step", s.step, Role::Input);
+    }
 };
 
 // Integrator work of one simulate() call, summed over its blade groups (threads).
