@@ -86,10 +86,14 @@ void runIdentify(const IdentifyOptions& o) {
     const bool trimmed = !o.trim.empty();
     if (trimmed == (o.pitch_opt->count() > 0)) throw InputError("command line", 0, "--trim", "give exactly one of --trim LAW or --pitch DEG");
     if (trimmed) parseTrimLaw(o.trim);  // validate before any work
+    if (trimmed && !(set.sim.rho > 0))
+        throw InputError("command line", 0, "--rho", "a trim needs air: density must be > 0 (a vacuum identification takes --pitch)",
+                         fmt::format("{:g}", set.sim.rho));
     c.trim = o.trim;
     c.pitch_075 = o.pitch * kDegToRad;
     c.v = parseSpeeds(o.speeds, p.operating.v_dive, p.omega * p.tipRadius(), true);
     c.name = std::filesystem::path(o.out).stem().string();
+    checkConfig(c);  // the TM file's attributes before the first simulation
     // points in parallel (each point's runs in parallel when there are fewer points than jobs)
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int outer = std::min<int>(jobs, static_cast<int>(c.v.size()));

@@ -8,11 +8,16 @@
 #include "reference_propeller.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
+#include "whirl/identify/tm_set.hpp"
+#include "whirl/tm_file.hpp"
 #include "whirl/sim/modal_blade.hpp"
 
 using namespace whirl;
@@ -89,6 +94,66 @@ TEST(Identify, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
         EXPECT_LT(tm.mirror_error, 1e-6) << "an axisymmetric rotor: z and psi columns are the turned y and theta columns";
         EXPECT_LT(tm.end_residual, 1e-6) << "no response left after the pulse in vacuum";
     }
+}
+
+// A vacuum identification (rho = 0: the propeller's mass and inertia terms of the flutter equation, verification rung 2
+// of the design: H = +M w^2 (thesis Eq. 4.1) and the gyroscopic -/+ i w s Omega I_p (Eq. 2.17)) is a valid TM file:
+// written and read back (refused before: "attribute rho_kg_m3 must be finite and > 0", after every simulation had
+// run). The linear method (no pulse, within 1e-8 of the analytic terms, tests/test_linear_tm.cpp) over two speeds;
+// the file holds exactly the identified numbers. Negative or non-finite densities stay errors, found before any
+// simulation.
+TEST(Identify, VacuumTmOfRigidBladesIsInertiaPlusGyroscopicAndRoundTripsThroughTheFile) {
+    ConfigSpec c;
+    c.name = "vacuum";
+    c.model_file = WHIRL_SOURCE_DIR "/models/propeller.yaml";
+    c.prop = reference();
+    c.set.method = TmMethod::Linear;
+    c.set.sim.blades = BladeModel::Rigid;
+    c.set.sim.rho = 0.0;
+    c.pitch_075 = 30 * kDegToRad;
+    c.v = {50.0, 100.0};
+    EXPECT_NO_THROW(checkConfig(c));
+    std::vector<PointTM> pts;
+    for (std::size_t iv = 0; iv < c.v.size(); ++iv) pts.push_back(identifyConfigPoint(c, iv));
+    const tm::TransferMatrixSet t = assembleTmSet(c, pts);
+    const std::string file = (std::filesystem::temp_directory_path() / ("whirl_vacuum_tm_" + std::to_string(::getpid()) + ".h5")).string();
+    tm::writeTmFile(file, t);
+    const tm::TransferMatrixSet r = tm::readTmFile(file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(r.rho, 0.0);
+    EXPECT_EQ(r.V, t.V);
+    EXPECT_EQ(r.freq, t.freq);
+    EXPECT_EQ(r.H, t.H) << "the file holds exactly the identified TM";
+    double m, Ip, It;
+    rigidProps(c.prop, c.pitch_075, m, Ip, It);
+    const double s = rotationSign(c.prop.rotation), Om = c.prop.omega;
+    double err = 0;
+    for (std::size_t iv = 0; iv < r.nV(); ++iv)
+        for (std::size_t k = 1; k < r.nf(); ++k) {
+            const double w = 2 * kPi * r.freq[k];
+            Eigen::Matrix<std::complex<double>, 6, 6> A = Eigen::Matrix<std::complex<double>, 6, 6>::Zero();
+            A(1, 1) = A(2, 2) = m * w * w;
+            A(4, 4) = A(5, 5) = It * w * w;
+            A(4, 5) = std::complex<double>(0, -w * s * Om * Ip);  // My per psi
+            A(5, 4) = std::complex<double>(0, w * s * Om * Ip);   // Mz per theta
+            const double scale = std::max({It * w * w, w * Om * Ip, m * w * w});
+            for (int i = 0; i < 6; ++i)
+                for (int j : {1, 2, 4, 5}) err = std::max(err, std::abs(r.at(iv, k, i, j) - A(i, j)) / scale);
+        }
+    EXPECT_LT(err, 1e-8) << "vacuum TM against the analytic inertia and gyroscopic terms";
+    for (double bad : {-1.0, double(NAN)}) {
+        ConfigSpec b = c;
+        b.set.sim.rho = bad;
+        try {
+            checkConfig(b);
+            ADD_FAILURE() << "density " << bad << " accepted";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("rho_kg_m3 must be finite and >= 0"), std::string::npos) << e.what();
+        }
+    }
+    ConfigSpec trimmed = c;  // a trim needs air: refused before it is attempted
+    trimmed.trim = "windmill";
+    EXPECT_THROW(checkConfig(trimmed), Error);
 }
 
 // Thesis §3.1.2: m_scale scales the blade mass while the rotor's polar inertia stays nominal (keep_polar_inertia):

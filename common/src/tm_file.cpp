@@ -78,7 +78,7 @@ void TransferMatrixSet::validateAttributes(const std::string& who) const {
     auto nonNegative = [&](double v, const char* name, const char* unit) {
         if (!std::isfinite(v) || v < 0.0) throw Error(fmt::format("{}: attribute {} must be finite and >= 0{} (got {})", who, name, unit, v));
     };
-    positive(rho, "rho_kg_m3", " kg/m^3");
+    nonNegative(rho, "rho_kg_m3", " kg/m^3");  // 0: a vacuum identification (the mass and inertia terms alone)
     positive(omega, "omega_rad_s", " rad/s");
     positive(k_scale, "k_scale", "");
     positive(m_scale, "m_scale", "");

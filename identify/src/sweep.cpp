@@ -43,6 +43,7 @@ SweepPlan::SweepPlan(const std::vector<ConfigSpec>& cases, std::string dir) : di
             throw Error(fmt::format("sweep: case name '{}' must be non-empty, without spaces or slashes", c.name));
         if (!names.insert(c.name).second) throw Error(fmt::format("sweep: two cases are named '{}'", c.name));
         if (c.v.empty()) throw Error(fmt::format("sweep: case '{}' has no speeds", c.name));
+        checkConfig(c);  // before any point is computed
         // point files are named by the speed to 1 mm/s: refuse speed lists whose names would collide (the
         // sweep could never complete them)
         std::map<std::string, double> seen;

@@ -51,6 +51,39 @@ bool ConfigSpec::linearityAt(std::size_t iv) const {
     return iv == best;
 }
 
+namespace {
+// the attributes of the configuration's TM file (all but its data and operations)
+void setAttributes(const ConfigSpec& c, tm::TransferMatrixSet& t) {
+    const sim::PropellerDefinition& p = c.prop;
+    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
+    t.units = "SI";
+    t.rotation = toString(p.rotation);
+    t.omega = p.omega;
+    t.rho = c.set.sim.rho;
+    t.blade_variant = sim::toString(c.set.sim.blades);
+    t.k_scale = p.blade.k_scale;
+    t.m_scale = p.blade.m_scale;
+    t.n_modes = c.set.sim.blades == sim::BladeModel::Modal ? c.set.sim.n_modes : 0;
+    t.trim_law = c.trim.empty() ? fmt::format("fixed pitch {:g} deg", c.pitch_075 * kRadToDeg) : c.trim;
+    t.pulse_shape = toString(c.set.pulse.shape);
+    t.pulse_amplitude = c.set.pulse.amplitude;
+    t.pulse_width = c.set.pulse.width();
+    t.pulse_samples_per_width = c.set.pulse.samples_per_width;
+    t.pulse_record_widths = c.set.pulse.record_widths;
+    t.f_max = c.set.pulse.f_max;
+    t.mass_removed = false;
+    t.gyroscopic_included = true;
+    if (c.set.method == TmMethod::Linear) {  // no pulse is run: the pulse attributes give only the frequency bins
+        t.pulse_shape = "none (linear method)";
+        t.pulse_amplitude = 0.0;
+    }
+    t.inputs = c.describe();
+    t.model_file = c.model_file;
+    t.model_text = p.text;
+    t.model_hash = hashText(p.text);
+}
+}  // namespace
+
 PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv) {
     if (iv >= c.v.size()) throw Error("identifyConfigPoint: speed index out of range");
     const double V = c.v[iv];
@@ -93,44 +126,32 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         if (c.set.method == TmMethod::Linear) t.quality_periodic_remainder.push_back(pts[a].periodic_remainder);
         if (c.set.method == TmMethod::Pulse && c.set.cross_check) t.quality_linear_deviation.push_back(pts[a].linear_deviation);
     }
-    const sim::PropellerDefinition& p = c.prop;
-    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
-    t.units = "SI";
-    t.rotation = toString(p.rotation);
-    t.omega = p.omega;
-    t.rho = c.set.sim.rho;
-    t.blade_variant = sim::toString(c.set.sim.blades);
-    t.k_scale = p.blade.k_scale;
-    t.m_scale = p.blade.m_scale;
-    t.n_modes = c.set.sim.blades == sim::BladeModel::Modal ? c.set.sim.n_modes : 0;
-    t.trim_law = c.trim.empty() ? fmt::format("fixed pitch {:g} deg", c.pitch_075 * kRadToDeg) : c.trim;
-    t.pulse_shape = toString(c.set.pulse.shape);
-    t.pulse_amplitude = c.set.pulse.amplitude;
-    t.pulse_width = c.set.pulse.width();
-    t.pulse_samples_per_width = c.set.pulse.samples_per_width;
-    t.pulse_record_widths = c.set.pulse.record_widths;
-    t.f_max = c.set.pulse.f_max;
-    t.mass_removed = false;
-    t.gyroscopic_included = true;
+    setAttributes(c, t);
     t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
                                        t.V.back(), t.nV()));
-    if (c.set.method == TmMethod::Linear) {  // no pulse was run: the pulse attributes give only the frequency bins
-        t.pulse_shape = "none (linear method)";
-        t.pulse_amplitude = 0.0;
+    if (c.set.method == TmMethod::Linear)
         t.operations.push_back(fmt::format("linear method: H of the model linearised about each speed's steady state, in the "
                                            "frequency domain ({} blade states; the multiblade check per speed in "
                                            "quality/periodic_remainder, round-off for an axisymmetric rotor)",
                                            pts.front().linear_states));
-    }
     if (pts.front().polar_compensation != 0.0)
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
                                            "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",
-                                           p.blade.m_scale, pts.front().polar_compensation));
-    t.inputs = c.describe();
-    t.model_file = c.model_file;
-    t.model_text = p.text;
-    t.model_hash = hashText(p.text);
+                                           c.prop.blade.m_scale, pts.front().polar_compensation));
     return t;
+}
+
+void checkConfig(const ConfigSpec& c) {
+    tm::TransferMatrixSet t;
+    setAttributes(c, t);
+    t.validateAttributes(fmt::format("configuration '{}': its TM file", c.name));
+    if (!c.trim.empty()) {
+        sim::parseTrimLaw(c.trim);
+        if (!(c.set.sim.rho > 0))
+            throw Error(fmt::format("configuration '{}': the trim '{}' needs air (density {:g} kg/m^3); a vacuum identification "
+                                    "(the propeller's mass and inertia terms) takes a fixed pitch",
+                                    c.name, c.trim, c.set.sim.rho));
+    }
 }
 
 tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts, const std::string& inputs) {

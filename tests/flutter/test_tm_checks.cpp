@@ -234,3 +234,15 @@ TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
                            "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
     expectInputError(hr, "propellers[0].accept_unconverged_trim", {"used only with model tm"});
 }
+
+// A vacuum TM (rho = 0: the propeller's mass and inertia terms only) is a valid TM file; attached to a flutter run in
+// air it is a density mismatch like any other (the aerodynamic part is missing), refused unless allowed.
+TEST(TmChecks, VacuumTmInARunInAir) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.rho = 0.0;
+    const std::string f = write("vacuum.h5", t);
+    EXPECT_EQ(tm::readTmFile(f).rho, 0.0);
+    expectInputError(model(f, ""), "propellers[0].tm_file", {"identified at rho = 0 kg/m^3", "allow_rho_mismatch"});
+    const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(ok.propellers[0], "rho_kg_m3: 0 differs from flutter.rho 1.255 (allow_rho_mismatch: true)"));
+}

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace whirl;
@@ -105,7 +106,7 @@ TEST(TmChecksum, OlderFilesWithoutTheChecksumAreReadWithHOnly) {
 
 TEST(TmChecksum, AttributesAreRangeChecked) {
     for (auto [name, value] : std::vector<std::pair<const char*, double>>{
-             {"rho_kg_m3", 0.0}, {"rho_kg_m3", -1.0}, {"k_scale", 0.0}, {"m_scale", -2.0}, {"omega_rad_s", 0.0}, {"f_max_hz", -1.0}}) {
+             {"rho_kg_m3", NAN}, {"rho_kg_m3", -1.0}, {"k_scale", 0.0}, {"m_scale", -2.0}, {"omega_rad_s", 0.0}, {"f_max_hz", -1.0}}) {
         const std::string p = path(std::string("range_") + name + ".h5");
         tm::writeTmFile(p, sample());
         deleteAttr(p, "checksum");  // an older file: only the range check can catch it
@@ -121,9 +122,9 @@ TEST(TmChecksum, AttributesAreRangeChecked) {
     deleteAttr(u, "checksum");
     setText(u, "units", "kg-m-s");
     expectRejected(u, "attribute units must be SI or t-mm-s");
-    // and on writing
+    // and on writing (rho = 0 is a vacuum TM: valid, tests/test_identify.cpp)
     tm::TransferMatrixSet t = sample();
-    t.rho = 0.0;
+    t.rho = -1.0;
     EXPECT_THROW(tm::writeTmFile(path("w.h5"), t), Error);
     t = sample();
     t.k_scale = -1.0;

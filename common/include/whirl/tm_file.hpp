@@ -19,7 +19,7 @@
 //     model_file, model_text, model_hash, whirl_version, H_checksum (FNV-1a of H_re and H_im bytes),
 //     checksum (FNV-1a of everything a flutter result depends on: V, freq, H, rho_kg_m3, omega_rad_s,
 //     mass_removed, gyroscopic_included, frame, units, rotation, mask; see dataChecksum).
-// Attributes are range-checked on writing and reading (validateAttributes: rho > 0, omega > 0, k_scale > 0,
+// Attributes are range-checked on writing and reading (validateAttributes: rho >= 0 (0: vacuum), omega > 0, k_scale > 0,
 // m_scale > 0, units SI | t-mm-s, mask none | mask1..3, ...). Files of format 1 written before the
 // `checksum` attribute existed are still read: only their H_checksum is verified and checksum_scope says so.
 // Writing is atomic (PATH.tmp.PID, then rename): a reader never sees a half-written file. Reading
@@ -102,10 +102,10 @@ struct TransferMatrixSet {
     void resize(std::size_t nv, std::size_t nfreq);  // V, freq and H (zeros)
     // Throws whirl::Error (prefixed with `who`) when sizes, ordering or values are inconsistent.
     void validate(const std::string& who) const;
-    // Throws whirl::Error (prefixed with `who`) when an attribute is out of its range: rho and omega finite
-    // and > 0, k_scale and m_scale finite and > 0, n_modes >= 0, f_max and the pulse parameters finite and
+    // Throws whirl::Error (prefixed with `who`) when an attribute is out of its range: rho finite and >= 0 (0: a
+    // vacuum TM), omega finite and > 0, k_scale and m_scale finite and > 0, n_modes >= 0, f_max and the pulse parameters finite and
     // >= 0, units SI | t-mm-s, mask none | mask1 | mask2 | mask3, blade_variant rigid | modal | chain, frame
-    // not empty. writeTmFile and readTmFile call it (in-memory sets, e.g. vacuum identifications, need not).
+    // not empty. writeTmFile and readTmFile call it, the identification before its first simulation.
     void validateAttributes(const std::string& who) const;
 };
 

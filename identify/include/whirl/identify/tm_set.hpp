@@ -56,6 +56,11 @@ struct ConfigSpec {
     bool linearityAt(std::size_t iv) const;  // run the linearity check at speed index iv
 };
 
+// The checks of a configuration before its first simulation: the attributes of its TM file in range
+// (tm::TransferMatrixSet::validateAttributes; rho = 0 is a vacuum TM) and a trim law only with air. whirl::Error
+// naming the configuration. `whirl identify` and sweeps call it, so that bad settings never cost a simulation.
+void checkConfig(const ConfigSpec& c);
+
 // Trim (when a law is given) and identify speed iv of the configuration.
 PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv);
 
