@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
 #include "whirl/identify/tm_ops.hpp"
+#include "whirl/identify/tm_set.hpp"
+#include "whirl/sim/blade.hpp"
+
+#include "reference_propeller.hpp"
 
 using namespace whirl;
 using namespace whirl::identify;
@@ -56,6 +61,60 @@ TEST(TmOps, RemoveMassLeavesOnlyGyroscopicTerms) {
     removeMass(u, m, Ip, It, false);
     EXPECT_NEAR(std::abs(u.at(0, 0, 0, 0) - rigid(0, 10, 0, 0)), 0.0, 1e-9);
     EXPECT_NEAR(std::abs(u.at(0, 0, 1, 1)), 0.0, 1e-9);
+}
+
+// The mass removal (thesis Eq. 4.2-4.3) of a TM set takes each speed's mass matrix at that speed's own trim pitch: the
+// blades' inertia about the hub depends on the pitch (each section's second-moment tensor turns with its blade angle;
+// the mass does not). Before, the first speed's pitch served every speed. Here the rigid rotor in vacuum is identified
+// at two speeds with very different pitches (linear method: H = the analytic inertia and gyroscopic terms of the
+// simulated blades to 1e-8, tests/test_linear_tm.cpp). The removal subtracts the exact integral of the stations
+// (propellerMassProperties); what stays on the diagonal is the difference to the inertia the Simbody model carries (its
+// 25 beam elements, whirl::test::rigidProps), ~7e-4 of it, at each speed's own pitch to 1e-8, while a wrong pitch
+// (the 20 deg of the first speed at 50 deg) is off by the pitch effect, 1.6e-3 of It.
+TEST(TmOps, MassRemovalUsesEachSpeedsOwnTrimPitch) {
+    const sim::PropellerDefinition p = whirl::test::referencePropeller();
+    const double pitch[2] = {20 * kDegToRad, 50 * kDegToRad};
+    sim::PropellerMassProperties exact[2];
+    whirl::test::RigidProps simulated[2];
+    for (int i = 0; i < 2; ++i) {
+        exact[i] = sim::propellerMassProperties(p, p.collectiveFor(pitch[i]));
+        simulated[i] = whirl::test::rigidProps(p, pitch[i]);
+    }
+    // what depends on the pitch: not the mass; the polar and transverse inertia
+    EXPECT_EQ(exact[0].total_mass, exact[1].total_mass);
+    const double dIt = std::abs(exact[1].inertia_P[1][1] / exact[0].inertia_P[1][1] - 1);
+    const double dIp = std::abs(exact[1].inertia_P[0][0] / exact[0].inertia_P[0][0] - 1);
+    std::printf("pitch 20 -> 50 deg: It %.6g -> %.6g kg m^2 (%.3g), Ip %.6g -> %.6g kg m^2 (%.3g)\n", exact[0].inertia_P[1][1],
+                exact[1].inertia_P[1][1], dIt, exact[0].inertia_P[0][0], exact[1].inertia_P[0][0], dIp);
+    EXPECT_GT(dIt, 1e-3);
+    ConfigSpec c;
+    c.name = "pitches";
+    c.prop = p;
+    c.set.method = TmMethod::Linear;
+    c.set.sim.blades = sim::BladeModel::Rigid;
+    c.set.sim.rho = 0.0;
+    c.v = {50.0, 150.0};
+    const std::vector<PointTM> pts = {identifyPoint(p, c.set, c.v[0], pitch[0]), identifyPoint(p, c.set, c.v[1], pitch[1])};
+    tm::TransferMatrixSet t = assembleTmSet(c, pts);
+    ASSERT_EQ(t.trim_pitch_075, std::vector<double>(pitch, pitch + 2));
+    removePropellerMass(t, "pitches", false);
+    double err = 0, left = 0;
+    for (std::size_t iv = 0; iv < 2; ++iv)
+        for (std::size_t k = 1; k < t.nf(); ++k) {
+            const double w2 = std::pow(2 * kPi * t.freq[k], 2);
+            const double It = exact[iv].inertia_P[1][1], m = exact[iv].total_mass;
+            for (int i : {1, 2}) {
+                err = std::max(err, std::abs(t.at(iv, k, i, i) - (simulated[iv].m - m) * w2) / (m * w2));
+                left = std::max(left, std::abs(t.at(iv, k, i, i)) / (m * w2));
+            }
+            for (int i : {4, 5}) {
+                err = std::max(err, std::abs(t.at(iv, k, i, i) - (simulated[iv].I(i - 3, i - 3) - It) * w2) / (It * w2));
+                left = std::max(left, std::abs(t.at(iv, k, i, i)) / (It * w2));
+            }
+        }
+    std::printf("left on the diagonal: %.3g of the entry (the beam elements' inertia against the exact integral); against "
+                "that difference at each speed's own pitch: %.3g\n", left, err);
+    EXPECT_LT(err, 1e-8);
 }
 
 TEST(TmOps, UnitConversionFactorsAndRoundTrip) {

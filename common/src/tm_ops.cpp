@@ -1,6 +1,7 @@
 // TM post-processing (see tm_ops.hpp): thesis §4.1, Appendix A.2.
 #include "whirl/tm_ops.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -65,21 +66,40 @@ UnitFactors unitFactorsToSi(const std::string& system) {
 }
 
 void removeMass(TransferMatrixSet& t, double m, double Ip, double It, bool axial) {
+    removeMass(t, std::vector<double>(t.nV(), m), std::vector<double>(t.nV(), Ip), std::vector<double>(t.nV(), It), axial);
+}
+
+void removeMass(TransferMatrixSet& t, const std::vector<double>& m, const std::vector<double>& Ip, const std::vector<double>& It,
+                bool axial) {
     if (t.mass_removed) throw Error("remove mass: the propeller mass has already been removed from this TM set");
     if (t.units != "SI") throw Error("remove mass: convert the TM set to SI first (it is in " + t.units + ")");
-    if (!(std::isfinite(m) && m >= 0 && std::isfinite(Ip) && Ip >= 0 && std::isfinite(It) && It >= 0))
-        throw Error(fmt::format("remove mass: the mass properties must be finite and >= 0 (m = {:g} kg, Ip = {:g}, It = {:g} kg m^2)",
-                                m, Ip, It));
-    const double M[6] = {axial ? m : 0.0, m, m, axial ? Ip : 0.0, It, It};
-    forEach(t, [&](std::size_t, std::size_t k, int i, int j, std::complex<double>& h) {
-        if (i == j) {
-            const double w = 2 * kPi * t.freq[k];
+    if (m.size() != t.nV() || Ip.size() != t.nV() || It.size() != t.nV())
+        throw Error(fmt::format("remove mass: {} speeds but mass properties for {}, {}, {}", t.nV(), m.size(), Ip.size(), It.size()));
+    for (std::size_t v = 0; v < t.nV(); ++v)
+        if (!(std::isfinite(m[v]) && m[v] >= 0 && std::isfinite(Ip[v]) && Ip[v] >= 0 && std::isfinite(It[v]) && It[v] >= 0))
+            throw Error(fmt::format("remove mass: the mass properties must be finite and >= 0 (m = {:g} kg, Ip = {:g}, It = {:g} kg m^2 "
+                                    "at V = {:g} m/s)",
+                                    m[v], Ip[v], It[v], t.V[v]));
+    forEach(t, [&](std::size_t v, std::size_t k, int i, int j, std::complex<double>& h) {
+        if (i == j && (axial || !axialDof(i))) {
+            const double M[6] = {m[v], m[v], m[v], Ip[v], It[v], It[v]}, w = 2 * kPi * t.freq[k];
             h -= M[i] * w * w;
         }
     });
     t.mass_removed = true;
-    t.operations.push_back(fmt::format("remove_mass m={:.9g} kg Ip={:.9g} It={:.9g} kg m^2 axial={} (thesis Eq. 4.2-4.3)", m,
-                                       Ip, It, axial ? "yes" : "no"));
+    auto same = [](const std::vector<double>& x) { return std::all_of(x.begin(), x.end(), [&](double y) { return y == x.front(); }); };
+    auto list = [](const std::vector<double>& x) {
+        std::string s;
+        for (double y : x) s += fmt::format("{}{:.9g}", s.empty() ? "" : ",", y);
+        return s;
+    };
+    if (t.nV() == 0 || (same(m) && same(Ip) && same(It)))
+        t.operations.push_back(fmt::format("remove_mass m={:.9g} kg Ip={:.9g} It={:.9g} kg m^2 axial={} (thesis Eq. 4.2-4.3)",
+                                           m.empty() ? 0.0 : m.front(), Ip.empty() ? 0.0 : Ip.front(), It.empty() ? 0.0 : It.front(),
+                                           axial ? "yes" : "no"));
+    else
+        t.operations.push_back(fmt::format("remove_mass per speed m=[{}] kg Ip=[{}] It=[{}] kg m^2 axial={} (thesis Eq. 4.2-4.3)",
+                                           list(m), list(Ip), list(It), axial ? "yes" : "no"));
 }
 
 void convertUnits(TransferMatrixSet& t, const std::string& to) {

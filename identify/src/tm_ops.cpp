@@ -2,29 +2,36 @@
 // operation itself is whirl::tm::removeMass (common).
 #include "whirl/identify/tm_ops.hpp"
 
+#include <cmath>
+
 #include "whirl/error.hpp"
 #include "whirl/sim/blade.hpp"
 
 namespace whirl::identify {
 
-void propellerMassOf(const tm::TransferMatrixSet& t, const std::string& file, double& m, double& Ip, double& It) {
+PropellerMassPerSpeed propellerMassOf(const tm::TransferMatrixSet& t, const std::string& file) {
     if (t.model_text.empty()) throw Error(file + ": the TM file carries no model text; cannot remove the propeller mass");
     sim::ModelFile mf = sim::parseModelText(t.model_text, file + " (embedded model)");
     if (!mf.propeller) throw Error(file + ": the embedded model is not a propeller");
     sim::PropellerDefinition p = *mf.propeller;
     p.blade.k_scale = t.k_scale;
     p.blade.m_scale = t.m_scale;
-    const double pitch = t.trim_pitch_075.empty() ? p.nominal_pitch_075 : t.trim_pitch_075.front();
-    const sim::PropellerMassProperties pm = sim::propellerMassProperties(p, p.collectiveFor(pitch));
-    m = pm.total_mass;
-    Ip = pm.inertia_P[0][0];
-    It = pm.inertia_P[1][1];
+    PropellerMassPerSpeed out;
+    for (std::size_t iv = 0; iv < t.nV(); ++iv) {
+        // the blade angle of this speed's own trim (the blades' inertia about the hub turns with it); the nominal
+        // pitch where the file records none (a TM interpolated in V)
+        const double pitch = iv < t.trim_pitch_075.size() && std::isfinite(t.trim_pitch_075[iv]) ? t.trim_pitch_075[iv] : p.nominal_pitch_075;
+        const sim::PropellerMassProperties pm = sim::propellerMassProperties(p, p.collectiveFor(pitch));
+        out.m.push_back(pm.total_mass);
+        out.Ip.push_back(pm.inertia_P[0][0]);
+        out.It.push_back(pm.inertia_P[1][1]);
+    }
+    return out;
 }
 
 void removePropellerMass(tm::TransferMatrixSet& t, const std::string& who, bool axial) {
-    double m, Ip, It;
-    propellerMassOf(t, who, m, Ip, It);
-    tm::removeMass(t, m, Ip, It, axial);
+    const PropellerMassPerSpeed pm = propellerMassOf(t, who);
+    tm::removeMass(t, pm.m, pm.Ip, pm.It, axial);
 }
 
 }  // namespace whirl::identify

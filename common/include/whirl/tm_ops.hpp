@@ -39,6 +39,10 @@ UnitFactors unitFactorsToSi(const std::string& system);
 // Eq. 4.2-4.3: H -= diag(m, m, m, Ip, It, It) omega^2; DOFs x and phi are skipped unless `axial` (they
 // were not identified otherwise, and a negative mass would be added there). The set must be in SI.
 void removeMass(TransferMatrixSet& tm, double m, double Ip, double It, bool axial);
+// The same with the mass properties of each speed (nV values each, in V order): the blades' inertia about the hub
+// depends on their pitch, i.e. on each speed's own trim (identify/tm_ops.hpp).
+void removeMass(TransferMatrixSet& tm, const std::vector<double>& m, const std::vector<double>& Ip, const std::vector<double>& It,
+                bool axial);
 
 // Eq. 4.5-4.6: kg-m-s <-> t-mm-s. Forces N = t mm/s^2 unchanged, moments N m -> N mm (x1000),
 // translations m -> mm (x1000), rotations rad; so H_ij scales by (load factor) / (DOF factor).

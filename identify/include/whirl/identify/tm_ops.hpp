@@ -21,10 +21,17 @@ using tm::rotationFlipSigns;
 using tm::thesisA2Signs;
 using tm::turnXY180;
 
-// The propeller's mass, polar and transverse inertia about the hub (kg, kg m^2) from the TM file's embedded
-// model (with its k_scale / m_scale, at its first trim pitch); `who` names the file in errors.
-void propellerMassOf(const tm::TransferMatrixSet& tm, const std::string& who, double& m, double& Ip, double& It);
-// tm::removeMass (thesis Eq. 4.2-4.3) with propellerMassOf.
+// The propeller's mass, polar and transverse inertia about the hub (kg, kg m^2) per speed of a TM set, from its
+// embedded model (with its k_scale / m_scale) at each speed's own trim pitch (trim/pitch_075; the model's nominal
+// pitch where none is recorded). Of the diagonal mass matrix about the hub (thesis Eq. 4.2) the mass does not depend
+// on the pitch; the polar and transverse inertia do, through each section's second-moment tensor turned by its blade
+// angle (sim::propellerMassProperties; on the reference blade Ip and It change by 0.16 % between 20 and 50 deg). `who`
+// names the file in errors.
+struct PropellerMassPerSpeed {
+    std::vector<double> m, Ip, It;  // nV values each
+};
+PropellerMassPerSpeed propellerMassOf(const tm::TransferMatrixSet& tm, const std::string& who);
+// tm::removeMass (thesis Eq. 4.2-4.3) with propellerMassOf, each speed with its own mass properties.
 void removePropellerMass(tm::TransferMatrixSet& tm, const std::string& who, bool axial);
 
 }  // namespace whirl::identify
