@@ -21,6 +21,7 @@
 #include "whirl/parallel.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
+#include "whirl/sim/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
 #include "whirl/tm_file.hpp"
 #include "whirl/tm_ops.hpp"
@@ -94,6 +95,8 @@ void runIdentify(const IdentifyOptions& o) {
     c.v = parseSpeeds(o.speeds, p.operating.v_dive, p.omega * p.tipRadius(), true);
     c.name = std::filesystem::path(o.out).stem().string();
     checkConfig(c);  // the TM file's attributes before the first simulation
+    const std::vector<std::string> warnings = plausibilityWarnings(c.prop, c.v);  // recorded in the TM file too
+    for (const std::string& w : warnings) spdlog::warn("{}", w);
     // points in parallel (each point's runs in parallel when there are fewer points than jobs)
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int outer = std::min<int>(jobs, static_cast<int>(c.v.size()));
@@ -135,6 +138,7 @@ void runIdentify(const IdentifyOptions& o) {
                                            {"max_real_1_s", pt.blade_alone.max_real_1_s},
                                            {"freq_hz", pt.blade_alone.freq_hz}}}});
         j["points"] = pj;
+        j["warnings"] = warnings;
         j["n_freq"] = t.nf();
         j["f_max_hz"] = t.freq.back();
         printJson(j);

@@ -11,6 +11,7 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/sim/plausibility.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 #include "whirl/sim/trim.hpp"
 
@@ -105,6 +106,8 @@ void runTrim(const Common& o) {
     SimSettings set = settingsOf(o, p);
     if (!(set.rho > 0)) throw InputError("command line", 0, "--rho", "trim needs air: density must be > 0", fmt::format("{:g}", set.rho));
     const std::vector<double> vs = parseSpeeds(o.speeds, p.operating.v_dive, p.omega * p.tipRadius(), false);
+    const std::vector<std::string> warnings = plausibilityWarnings(p, vs);
+    for (const std::string& w : warnings) spdlog::warn("{}", w);
     ordered_json pts = ordered_json::array();
     const auto t0 = std::chrono::steady_clock::now();
     double pitch_guess = 0;
@@ -137,6 +140,7 @@ void runTrim(const Common& o) {
         out["omega_rad_s"] = p.omega;
         out["units"] = "SI; pitch in deg at 0.75 R; torque > 0 absorbs power";
         out["points"] = pts;
+        out["warnings"] = warnings;
         bool all = true;
         for (const auto& q : pts) all = all && q["trim_converged"].get<bool>();
         out["converged"] = all;
@@ -182,6 +186,7 @@ HubMotion parseHubMotion(const std::string& spec) {
 void runSimulate(const Common& o, double v, const std::string& motion, double t_end, double dt, const std::string& out_file) {
     const PropellerDefinition p = loadPropeller(o.file);
     SimSettings set = settingsOf(o, p);
+    for (const std::string& w : plausibilityWarnings(p, {v})) spdlog::warn("{}", w);
     const HubMotion hm = parseHubMotion(motion);
     if (!(t_end > 0) || !(dt > 0) || dt > t_end)
         throw InputError("command line", 0, "--dt", "need 0 < dt <= t-end", fmt::format("dt {:g}, t-end {:g}", dt, t_end));

@@ -9,6 +9,7 @@ add_library(whirl_sim
   src/nonlinear_solve.cpp
   src/propeller_sim.cpp
   src/trim.cpp
+  src/plausibility.cpp
   src/chain_data.cpp
   src/chain_blade.cpp
   src/modal_fit.cpp

@@ -156,6 +156,29 @@ TEST(Identify, VacuumTmOfRigidBladesIsInertiaPlusGyroscopicAndRoundTripsThroughT
     EXPECT_THROW(checkConfig(trimmed), Error);
 }
 
+// An implausible input (omega typed in rpm: helical tip Mach 5.9, sim/plausibility.hpp) is recorded in the TM file's
+// operations, so the warning travels with the TM (whirl flutter repeats it, tests/flutter/test_tm_checks.cpp).
+TEST(Identify, ImplausibleInputsAreRecordedInTheTmFile) {
+    ConfigSpec c;
+    c.name = "rpm";
+    c.prop = reference();
+    c.prop.omega *= 30 / kPi;
+    c.set.method = TmMethod::Linear;
+    c.set.sim.blades = BladeModel::Rigid;
+    c.set.sim.rho = 0.0;
+    c.pitch_075 = 30 * kDegToRad;
+    c.v = {100.0};
+    const tm::TransferMatrixSet t = assembleTmSet(c, {identifyConfigPoint(c, 0)});
+    int found = 0;
+    for (const std::string& op : t.operations)
+        if (op.rfind(tm::kInputWarning, 0) == 0 && op.find("key 'propeller.omega'") != std::string::npos) ++found;
+    EXPECT_EQ(found, 1);
+    ConfigSpec ok = c;
+    ok.prop = reference();
+    for (const std::string& op : assembleTmSet(ok, {identifyConfigPoint(ok, 0)}).operations)
+        EXPECT_NE(op.rfind(tm::kInputWarning, 0), 0u) << op;
+}
+
 // Thesis §3.1.2: m_scale scales the blade mass while the rotor's polar inertia stays nominal (keep_polar_inertia):
 // the rigid rotor in vacuum then shows the scaled mass (+M w^2) and the NOMINAL gyroscopic coupling i w Ip Omega.
 TEST(Identify, MassScaleKeepsThePolarInertiaOfTheGyroscopicTerms) {

@@ -11,6 +11,7 @@
 
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/blade.hpp"
+#include "whirl/sim/plausibility.hpp"
 
 using namespace whirl;
 using namespace whirl::sim;
@@ -106,4 +107,35 @@ TEST(ReferencePropeller, RotationSenseIsAMirrorImage) {
     p.rotation = RotationSense::PlusX;
     const PropellerMassProperties b = propellerMassProperties(p, coll);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.inertia_P[i][i], b.inertia_P[i][i], 1e-12);
+}
+
+// Implausible inputs (valid numbers in the wrong unit) are warned about, never silent: omega typed in rpm (the
+// reference propeller's 1607 rpm as rad/s: helical tip Mach sqrt(V^2 + (Omega R)^2) / a = 5.9, a = 340.3 m/s at
+// sea level) and station radii in mm in an SI file (a 1250 m propeller). The reference propeller itself, up to
+// 1.4 V_D (tip Mach 0.85), raises none.
+TEST(ReferencePropeller, ImplausibleUnitsAreWarned) {
+    const PropellerDefinition& ref = whirl::test::referencePropeller();
+    const std::vector<double> speeds = {0.2 * 142.0, 142.0, 1.4 * 142.0};
+    EXPECT_TRUE(plausibilityWarnings(ref, speeds).empty());
+    EXPECT_NEAR(helicalTipMach(ref, 1.4 * 142.0), std::hypot(1.4 * 142.0, 168.3 * 1.25) / 340.3, 1e-12);
+    EXPECT_LT(helicalTipMach(ref, 1.4 * 142.0), PlausibilityLimits::kMaxTipMach);
+    PropellerDefinition rpm = ref;
+    rpm.omega = ref.omega * 30 / kPi;  // 1607 "rad/s"
+    const double M = std::hypot(1.4 * 142.0, rpm.omega * 1.25) / 340.3;  // at the highest speed
+    EXPECT_NEAR(helicalTipMach(rpm, 1.4 * 142.0), M, 1e-12);
+    std::vector<std::string> w = plausibilityWarnings(rpm, speeds);
+    ASSERT_EQ(w.size(), 1u);
+    for (const std::string& k : {std::string("propeller.yaml"), std::string("key 'propeller.omega'"), fmt::format("{:.3g}", M), std::string("rpm")})
+        EXPECT_NE(w[0].find(k), std::string::npos) << k << " not in: " << w[0];
+    EXPECT_GT(M, 5.0);
+    PropellerDefinition mm = ref;
+    for (Station& st : mm.blade.stations) st.r *= 1000;
+    w = plausibilityWarnings(mm, {142.0});
+    ASSERT_GE(w.size(), 1u);
+    for (const std::string& k : {fmt::format("propeller.yaml:{}", ref.blade.stations.back().line), std::string("blade.stations[11].r"),
+                                 std::string("1250 m"), std::string("in mm")})
+        EXPECT_NE(w[0].find(k), std::string::npos) << k << " not in: " << w[0];
+    PropellerDefinition tiny = ref;  // metres typed as... a 2.5 cm propeller
+    for (Station& st : tiny.blade.stations) st.r *= 0.02;
+    EXPECT_EQ(plausibilityWarnings(tiny, {10.0}).size(), 1u);
 }

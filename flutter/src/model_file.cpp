@@ -525,6 +525,8 @@ std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& inf
     if (mirror) tm::flipRotationSense(t);
     sense = senseOf(t.rotation);
     omega = t.omega;
+    for (const std::string& op : t.operations)  // the identification's warnings about its inputs (sim/plausibility.hpp)
+        if (op.rfind(tm::kInputWarning, 0) == 0) info.input_warnings.push_back(fmt::format("TM file {}: {}", file, op));
     // a TM of a trim that did not converge is refused unless the attachment accepts it explicitly
     std::string unconverged;
     for (std::size_t iv = 0; iv < t.trim_converged.size() && iv < t.V.size(); ++iv)

@@ -16,6 +16,7 @@
 #include "whirl/io.hpp"
 #include "whirl/parallel.hpp"
 #include "whirl/schema.hpp"
+#include "whirl/sim/plausibility.hpp"
 
 namespace whirl::identify {
 
@@ -193,6 +194,8 @@ std::vector<SweepCaseResult> SweepPlan::assemble(const std::vector<char>& reused
 
 SweepResult sweep(const std::vector<ConfigSpec>& cases, const SweepOptions& opt) {
     const SweepPlan plan(cases, opt.out_dir);
+    for (const ConfigSpec& c : cases)  // once per case (its TM files record them too)
+        for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) spdlog::warn("sweep: case {}: {}", c.name, w);
     const bool sharded = opt.shards > 0;
     if (sharded && (opt.shard < 1 || opt.shard > opt.shards))
         throw Error(fmt::format("sweep: shard {} of {}: shards are numbered 1..{}", opt.shard, opt.shards, opt.shards));

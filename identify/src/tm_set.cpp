@@ -8,6 +8,7 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/sim/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
 
 namespace whirl::identify {
@@ -138,6 +139,7 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
                                            "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",
                                            c.prop.blade.m_scale, pts.front().polar_compensation));
+    for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) t.operations.push_back(std::string(tm::kInputWarning) + w);
     return t;
 }
 

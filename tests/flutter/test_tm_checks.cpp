@@ -246,3 +246,15 @@ TEST(TmChecks, VacuumTmInARunInAir) {
     const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string(), nullptr);
     EXPECT_TRUE(hasCheck(ok.propellers[0], "rho_kg_m3: 0 differs from flutter.rho 1.255 (allow_rho_mismatch: true)"));
 }
+
+// The identification's warnings about its inputs (operations prefixed tm::kInputWarning, sim/plausibility.hpp) are
+// repeated among the attachment's input warnings (flutter.json), naming the TM file.
+TEST(TmChecks, InputWarningsOfTheIdentificationAreRepeated) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.operations = {"identify rigid windmill V 28.4..142 m/s (2 speeds)",
+                    std::string(tm::kInputWarning) + "p.yaml: key 'propeller.omega': the helical tip Mach number is 5.93"};
+    const ModalModelFile f = parseModalModelText(model(write("warned.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    ASSERT_EQ(f.propellers[0].input_warnings.size(), 1u);
+    EXPECT_NE(f.propellers[0].input_warnings[0].find("warned.h5: input warning: p.yaml: key 'propeller.omega'"), std::string::npos)
+        << f.propellers[0].input_warnings[0];
+}

@@ -36,6 +36,9 @@ namespace whirl::tm {
 
 inline constexpr const char* kFormat = "whirl-tm";
 inline constexpr int kFormatVersion = 1;
+// the prefix of an entry of `operations` that records a warning about the inputs (written by the identification,
+// repeated by the flutter loader among its input warnings)
+inline constexpr const char* kInputWarning = "input warning: ";
 
 struct TransferMatrixSet {
     // ---- data ----

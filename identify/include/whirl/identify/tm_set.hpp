@@ -65,7 +65,8 @@ void checkConfig(const ConfigSpec& c);
 PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv);
 
 // The TM set of the configuration from its points (points[i] at c.v[i]), with every attribute and the
-// provenance filled (frame P, SI, not mass-removed).
+// provenance filled (frame P, SI, not mass-removed); the plausibility warnings of the propeller at the configuration's
+// speeds (sim/plausibility.hpp) are recorded in its operations, each prefixed with kInputWarning.
 tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<PointTM>& points);
 
 // Speeds of one configuration's single-speed TM sets (same frequencies, model, units) joined into one set, in
