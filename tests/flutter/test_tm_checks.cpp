@@ -45,6 +45,12 @@ std::string model(const std::string& tmfile, const std::string& extra, double rh
            "flutter:\n  rho: " +
            std::to_string(rho) + "\n";
 }
+// a model file whose one attachment is no TM (model: none), with `extra` keys
+std::string nonTmAttachment(const std::string& extra) {
+    return "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
+           "    model: none\n    added_polar_inertia: 1\n    omega: 5\n" +
+           extra + "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
+}
 void expectInputError(const std::string& text, const std::string& key, const std::vector<std::string>& needles) {
     test::expectModelInputError(text, (dir() / "m.yaml").string(), key, needles);
 }
@@ -75,10 +81,8 @@ TEST(TmChecks, PropellerMassAgainstTheStructure) {
     const ModalModelFile f = parseModalModelText(model(wm, "    structure_carries_propeller_mass: false\n"), (dir() / "m.yaml").string(), nullptr);
     EXPECT_TRUE(hasCheck(f.propellers[0], "mass_removed: false (structure_carries_propeller_mass: false)"));
     // the key belongs to TM attachments only
-    const std::string hrd = "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
-                            "    model: none\n    added_polar_inertia: 1\n    omega: 5\n    structure_carries_propeller_mass: false\n"
-                            "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
-    expectInputError(hrd, "propellers[0].structure_carries_propeller_mass", {"used only with model tm"});
+    expectInputError(nonTmAttachment("    structure_carries_propeller_mass: false\n"), "propellers[0].structure_carries_propeller_mass",
+                     {"used only with model tm"});
 }
 
 TEST(TmChecks, AirDensityOfTheTmAndTheRun) {
@@ -229,10 +233,7 @@ TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
     const ModalModelFile conv = parseModalModelText(model(write("converged_trim.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
     EXPECT_TRUE(hasCheck(conv.propellers[0], "trim/converged: 1 at every speed"));
     // the key belongs to TM attachments only
-    const std::string hr = "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
-                           "    model: none\n    added_polar_inertia: 1\n    omega: 5\n    accept_unconverged_trim: true\n"
-                           "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
-    expectInputError(hr, "propellers[0].accept_unconverged_trim", {"used only with model tm"});
+    expectInputError(nonTmAttachment("    accept_unconverged_trim: true\n"), "propellers[0].accept_unconverged_trim", {"used only with model tm"});
 }
 
 // A vacuum TM (rho = 0: the propeller's mass and inertia terms only) is a valid TM file; attached to a flutter run in
