@@ -16,6 +16,7 @@
 #include "whirl/io.hpp"
 #include "whirl/parallel.hpp"
 #include "whirl/schema.hpp"
+#include "whirl/sim/plausibility.hpp"
 
 namespace whirl::identify {
 
@@ -43,6 +44,7 @@ SweepPlan::SweepPlan(const std::vector<ConfigSpec>& cases, std::string dir) : di
             throw Error(fmt::format("sweep: case name '{}' must be non-empty, without spaces or slashes", c.name));
         if (!names.insert(c.name).second) throw Error(fmt::format("sweep: two cases are named '{}'", c.name));
         if (c.v.empty()) throw Error(fmt::format("sweep: case '{}' has no speeds", c.name));
+        checkConfig(c);  // before any point is computed
         // point files are named by the speed to 1 mm/s: refuse speed lists whose names would collide (the
         // sweep could never complete them)
         std::map<std::string, double> seen;
@@ -106,7 +108,12 @@ void SweepPlan::compute(std::size_t k) const {
     const Point& p = points_[k];
     ConfigSpec one = specs_[p.c];
     one.set.threads = 1;  // parallel over the points
-    const PointTM pt = identifyConfigPoint(one, p.iv);
+    PointTM pt;
+    try {  // a point that fails (e.g. its trim) stops the sweep, naming it; the points finished so far are kept
+        pt = identifyConfigPoint(one, p.iv);
+    } catch (const Error& e) {
+        throw Error(fmt::format("sweep: point {}: {}", what(k), e.what()));
+    }
     tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
     t.inputs = p.key;
     tm::writeTmFile(path(k), t);
@@ -187,6 +194,8 @@ std::vector<SweepCaseResult> SweepPlan::assemble(const std::vector<char>& reused
 
 SweepResult sweep(const std::vector<ConfigSpec>& cases, const SweepOptions& opt) {
     const SweepPlan plan(cases, opt.out_dir);
+    for (const ConfigSpec& c : cases)  // once per case (its TM files record them too)
+        for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) spdlog::warn("sweep: case {}: {}", c.name, w);
     const bool sharded = opt.shards > 0;
     if (sharded && (opt.shard < 1 || opt.shard > opt.shards))
         throw Error(fmt::format("sweep: shard {} of {}: shards are numbered 1..{}", opt.shard, opt.shards, opt.shards));

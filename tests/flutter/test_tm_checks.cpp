@@ -45,6 +45,12 @@ std::string model(const std::string& tmfile, const std::string& extra, double rh
            "flutter:\n  rho: " +
            std::to_string(rho) + "\n";
 }
+// a model file whose one attachment is no TM (model: none), with `extra` keys
+std::string nonTmAttachment(const std::string& extra) {
+    return "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
+           "    model: none\n    added_polar_inertia: 1\n    omega: 5\n" +
+           extra + "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
+}
 void expectInputError(const std::string& text, const std::string& key, const std::vector<std::string>& needles) {
     test::expectModelInputError(text, (dir() / "m.yaml").string(), key, needles);
 }
@@ -75,10 +81,8 @@ TEST(TmChecks, PropellerMassAgainstTheStructure) {
     const ModalModelFile f = parseModalModelText(model(wm, "    structure_carries_propeller_mass: false\n"), (dir() / "m.yaml").string(), nullptr);
     EXPECT_TRUE(hasCheck(f.propellers[0], "mass_removed: false (structure_carries_propeller_mass: false)"));
     // the key belongs to TM attachments only
-    const std::string hrd = "kind: modal\nname: t\nstructure:\n  n_modes: 1\n  mass: [[1]]\n  stiffness: [[1]]\npropellers:\n  - name: p\n"
-                            "    model: none\n    added_polar_inertia: 1\n    omega: 5\n    structure_carries_propeller_mass: false\n"
-                            "    hub_modes: [[0], [0], [0], [0], [1], [0]]\n";
-    expectInputError(hrd, "propellers[0].structure_carries_propeller_mass", {"used only with model tm"});
+    expectInputError(nonTmAttachment("    structure_carries_propeller_mass: false\n"), "propellers[0].structure_carries_propeller_mass",
+                     {"used only with model tm"});
 }
 
 TEST(TmChecks, AirDensityOfTheTmAndTheRun) {
@@ -210,4 +214,48 @@ TEST(TmChecks, TabulatedPropellerInterpolatesInVAsTheTmOperation) {
             EXPECT_THROW(TabulatedPropeller(t.V, t.freq, H, strict).H(170.0, 1.0), Error);
         }
     }
+}
+
+// A TM point from a trim that did not converge (trim/converged = 0, e.g. written before the identification refused
+// such trims) is never used by a flutter solve without the attachment's explicit key accept_unconverged_trim: true;
+// with it the speeds are named in the checks and the warnings.
+TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.trim_converged = {1.0, 0.0};
+    const std::string f = write("unconverged_trim.h5", t);
+    expectInputError(model(f, ""), "propellers[0].tm_file",
+                     {"trim did not converge at V = 142 m/s", "trim/converged = 0", "accept_unconverged_trim: true", "unconverged_trim.h5"});
+    const ModalModelFile ok = parseModalModelText(model(f, "    accept_unconverged_trim: true\n"), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(ok.propellers[0], "trim/converged: 0 at V = 142 m/s (accept_unconverged_trim: true)"));
+    ASSERT_EQ(ok.propellers[0].input_warnings.size(), 1u);
+    EXPECT_NE(ok.propellers[0].input_warnings[0].find("did not converge"), std::string::npos);
+    t.trim_converged = {1.0, 1.0};
+    const ModalModelFile conv = parseModalModelText(model(write("converged_trim.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(conv.propellers[0], "trim/converged: 1 at every speed"));
+    // the key belongs to TM attachments only
+    expectInputError(nonTmAttachment("    accept_unconverged_trim: true\n"), "propellers[0].accept_unconverged_trim", {"used only with model tm"});
+}
+
+// A vacuum TM (rho = 0: the propeller's mass and inertia terms only) is a valid TM file; attached to a flutter run in
+// air it is a density mismatch like any other (the aerodynamic part is missing), refused unless allowed.
+TEST(TmChecks, VacuumTmInARunInAir) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.rho = 0.0;
+    const std::string f = write("vacuum.h5", t);
+    EXPECT_EQ(tm::readTmFile(f).rho, 0.0);
+    expectInputError(model(f, ""), "propellers[0].tm_file", {"identified at rho = 0 kg/m^3", "allow_rho_mismatch"});
+    const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_TRUE(hasCheck(ok.propellers[0], "rho_kg_m3: 0 differs from flutter.rho 1.255 (allow_rho_mismatch: true)"));
+}
+
+// The identification's warnings about its inputs (operations prefixed tm::kInputWarning, sim/plausibility.hpp) are
+// repeated among the attachment's input warnings (flutter.json), naming the TM file.
+TEST(TmChecks, InputWarningsOfTheIdentificationAreRepeated) {
+    tm::TransferMatrixSet t = sampleTm();
+    t.operations = {"identify rigid windmill V 28.4..142 m/s (2 speeds)",
+                    std::string(tm::kInputWarning) + "p.yaml: key 'propeller.omega': the helical tip Mach number is 5.93"};
+    const ModalModelFile f = parseModalModelText(model(write("warned.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    ASSERT_EQ(f.propellers[0].input_warnings.size(), 1u);
+    EXPECT_NE(f.propellers[0].input_warnings[0].find("warned.h5: input warning: p.yaml: key 'propeller.omega'"), std::string::npos)
+        << f.propellers[0].input_warnings[0];
 }
