@@ -194,6 +194,7 @@ void runSimulate(const Common& o, double v, const std::string& motion, double t_
     if (!o.trim.empty()) {
         if (o.pitch_opt->count()) throw InputError("command line", 0, "--pitch", "give either --trim or --pitch");
         tp = trimPropeller(p, set, parseTrimLaw(o.trim), p.operating, v);
+        tp.pitch_075 = trimmedPitch(tp);  // a trim that did not converge is an error, never a pitch to run at
     } else if (o.pitch_opt->count()) {
         tp.pitch_075 = o.pitch * kDegToRad;
     } else {

@@ -831,6 +831,35 @@ std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const Fl
 }
 
 namespace {
+// Structural modes of zero frequency (rigid-body modes kept in a free structure) that nothing holds: neither the
+// structure nor the aerodynamics or propellers give them static stiffness at any speed (phi^T T(0) phi within
+// 1e-12 of the largest structural omega^2, phi mass-normalised). Their roots stay at s = 0, where the sign of sigma
+// is round-off: the result says so (a 0 Hz "flutter" of such a mode is no finding).
+template <class Warn>
+void warnUnheldRigidModes(const ModalModel& model, const std::vector<double>& speeds, const FlutterResult& res, Warn&& warn) {
+    VecXd w;
+    MatXd phi;
+    structuralModes(model, w, phi);
+    const double w2max = w.size() ? w.cwiseAbs2().maxCoeff() : 0.0;
+    for (int j = 0; j < w.size(); ++j) {
+        if (w(j) > 1e-6 * std::sqrt(w2max)) continue;
+        double held = 0.0;
+        for (double V : {speeds.front(), speeds.back()}) {
+            bool h = false;
+            const MatXd T0 = SpeedSystem(model, V, res.method).staticStiffness(h);
+            held = std::max(held, std::abs(phi.col(j).dot(T0 * phi.col(j))));
+        }
+        if (held > 1e-12 * w2max) continue;
+        Eigen::Index c = 0;
+        phi.col(j).cwiseAbs().maxCoeff(&c);
+        warn(fmt::format("flutter ({}): structural mode {} has zero frequency (a rigid-body mode; largest in model coordinate {}) "
+                         "and nothing holds it (no structural, aerodynamic or propeller stiffness at {:.6g}..{:.6g} m/s): its "
+                         "roots stay at s = 0, where the sign of sigma is round-off; remove rigid-body modes or give them the "
+                         "aerodynamics that act on them",
+                         toString(res.method), j + 1, c + 1, speeds.front(), speeds.back()));
+    }
+}
+
 // The static divergence points of the static stiffness replace the tracked branches' divergence crossings
 // (the tracker sees a divergence only when it holds the real unstable root; the static stiffness never misses
 // one). A branch unstable at the first speed keeps its tracked below_range point.
@@ -901,6 +930,7 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
     std::vector<StaticInertia> inertia;
     inertia.reserve(speeds.size());
     for (double v : speeds) inertia.push_back(statics.at(v));
+    warnUnheldRigidModes(model, speeds, res, [&](std::string m) { tr.warnMessage(std::move(m)); });
     std::vector<Root> cur = tr.start(speeds.front());
     std::vector<std::vector<Root>> states;  // per speed, for the crossing refinement
     states.reserve(speeds.size());

@@ -305,3 +305,36 @@ TEST(SolverTrust, IdenticalUncoupledPylonsGiveDoubleRootsWithoutLosingOne) {
         }
     }
 }
+
+// A free structure whose rigid-body mode was kept and has no aerodynamics that could hold it (zero stiffness,
+// nothing acting on it): its roots sit at s = 0, where the sign of sigma is round-off. No 0 Hz "flutter" or
+// divergence may come of it, and the result says why the mode is suspicious.
+TEST(SolverTrust, RigidBodyModeWithoutAerodynamicsIsWarnedAndNeverFlutters) {
+    ModalModel m;
+    m.M = MatXd::Identity(3, 3) * Pylon::I;
+    m.K = MatXd::Zero(3, 3);
+    m.K(0, 0) = Pylon::Ktheta;
+    m.K(1, 1) = Pylon::Kpsi;  // mode 3: a rigid-body mode (K = 0)
+    Mat6Xd phi = Mat6Xd::Zero(6, 3);
+    phi.leftCols(2) = Pylon::phi();
+    std::vector<std::shared_ptr<const PropellerModel>> parts = {
+        std::make_shared<HouboltReedPropeller>(testBlade(RotationSense::MinusX, LiftLag::None)),
+        std::make_shared<GyroscopicPropeller>(Pylon::Ip, Pylon::Omega, RotationSense::MinusX)};
+    m.propellers.push_back({"p", phi, std::make_shared<SumPropeller>(parts)});
+    ModalModel two = Pylon::structure();
+    two.propellers.push_back({"p", Pylon::phi(), std::make_shared<SumPropeller>(parts)});
+    for (Method meth : {Method::GMethod, Method::PK}) {
+        SolverOptions o;
+        o.method = meth;
+        const FlutterResult r = solveFlutter(m, range(20.0, 200.0, 37), o), r2 = solveFlutter(two, range(20.0, 200.0, 37), o);
+        bool warned = false;
+        for (const auto& w : r.warning_messages)
+            warned = warned || (w.find("model coordinate 3") != std::string::npos && w.find("zero frequency") != std::string::npos);
+        EXPECT_TRUE(warned) << toString(meth);
+        ASSERT_EQ(r.flutter_points.size(), r2.flutter_points.size()) << toString(meth) << ": the rigid-body mode adds a point";
+        for (std::size_t i = 0; i < r.flutter_points.size(); ++i) {
+            EXPECT_NE(r.flutter_points[i].mode, 2) << toString(meth);
+            EXPECT_NEAR(r.flutter_points[i].V, r2.flutter_points[i].V, 1e-6 * r2.flutter_points[i].V) << toString(meth);
+        }
+    }
+}
