@@ -52,7 +52,7 @@ std::vector<std::pair<std::string, std::string>> attributes(const flutter::Modal
             {"contents", contents}};
 }
 
-void runAero(const std::string& file, const std::string& outdir, bool json) {
+void runAero(const std::string& file, const std::string& outdir, bool json, bool force) {
     const flutter::ModalModelFile m = flutter::loadModalModelFile(file, propellerFileResolver());
     if (!m.dlm)
         throw InputError(file, 0, "aero.kind", "whirl aero needs doublet-lattice aerodynamics (aero: kind: dlm)", m.aero_kind);
@@ -60,7 +60,7 @@ void runAero(const std::string& file, const std::string& outdir, bool json) {
     const dlm::Lattice& lat = *a.input.lattice;
     const int nb = lat.size(), n = a.box_modes.modes();
     const std::vector<double>& ks = a.input.k_list;
-    StagedOutputDir od(outdir, "whirl aero");
+    StagedOutputDir od(outdir, "whirl aero", "--out", modelFileRules(m, force));
     const fs::path stage(od.staging());
     const std::string hdr = header(m, a);
 
@@ -178,7 +178,9 @@ void registerAeroCommand(CLI::App& app) {
     c->add_option("file", *file, "Modal model file (kind: modal) with aero kind dlm")->required();
     c->add_option("--out", *out, "Output directory")->required();
     c->add_flag("--json", *json, "Print the summary (aero.json) on stdout");
-    c->callback([=] { runAero(*file, *out, *json); });
+    auto force = std::make_shared<bool>(false);
+    addForceOption(c, *force);
+    c->callback([=] { runAero(*file, *out, *json, *force); });
 }
 
 }  // namespace whirl::app

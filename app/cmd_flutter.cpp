@@ -21,6 +21,7 @@
 #include "whirl/flutter/stability_map.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
 #include "whirl/sim/blade.hpp"
 
 namespace whirl::app {
@@ -137,6 +138,7 @@ void runHr(const std::string& file, const std::vector<double>& speeds, double rh
            const NastranExportOptions& nx) {
     if (!nx.dir.empty()) checkNastranExportOptions(nx);
     if (speeds.empty()) throw InputError("command line", 0, "--v", "give at least one airspeed");
+    limits::checkCount(static_cast<double>(speeds.size()), limits::kMaxSpeeds, "airspeeds", "command line", 0, "--v");
     for (double v : speeds)
         if (!(v > 0.0)) throw InputError("command line", 0, "--v", "airspeeds must be > 0 m/s", fmt::format("{:g}", v));
     if (!(rho > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{:g}", rho));
@@ -305,8 +307,9 @@ void requireFinite(const nlohmann::ordered_json& j, const std::string& input, co
 
 namespace {
 void runFlutter(const std::string& file, const std::string& method_s, const std::string& vrange, const std::string& outdir,
-                bool json) {
-    const ordered_json out = analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir);
+                bool json, bool force) {
+    const ordered_json out =
+        analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir, force);
     if (json) printJson(out);
     else {
         for (const auto& fp : out["flutter_points"]) std::cout << pointText(pointName(fp), fpOf(fp)) << "\n";
@@ -323,8 +326,24 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
 
 PropellerFileResolver propellerFileResolver() { return resolver(); }
 
+CLI::Option* addForceOption(CLI::App* c, bool& force) {
+    return c->add_flag("--force", force,
+                       "Replace an existing output file or folder that Whirl did not write (never an input of the run)");
+}
+
+OutputRules modelFileRules(const ModalModelFile& m, bool force) {
+    OutputRules r;
+    r.force = force;
+    r.inputs.push_back(m.file);
+    for (const auto& p : m.propellers)
+        if (!p.source.empty()) r.inputs.push_back(p.source);
+    r.inputs.insert(r.inputs.end(), m.structure_sources.begin(), m.structure_sources.end());
+    if (m.dlm && !m.dlm->input.cache_path.empty()) r.inputs.push_back(m.dlm->input.cache_path);
+    return r;
+}
+
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
-                            const std::string& outdir) {
+                            const std::string& outdir, bool force) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
     const std::vector<double> speeds = speeds_in.empty() ? m.speeds : speeds_in;
     checkSpeeds(m, speeds, speeds_in.empty() ? file + " (flutter.v_min/v_max/n_speeds)" : "--v-range");
@@ -335,7 +354,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
     if (speeds.size() >= 50) o.progress = std::ref(prog);
     spdlog::info("{}: {} modes, {} propellers, airframe aero {}, {} speeds {:g}..{:g} m/s, {}", file, m.model.size(),
                  m.propellers.size(), m.aero_kind, speeds.size(), speeds.front(), speeds.back(), method);
-    StagedOutputDir od(outdir, "whirl flutter");  // checked before computing; swapped in at the end
+    StagedOutputDir od(outdir, "whirl flutter", "--out", modelFileRules(m, force));  // checked before computing; swapped in at the end
     const fs::path stage(od.staging());
     const FlutterResult r = solveFlutter(m.model, speeds, o);
 
@@ -442,8 +461,8 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
 namespace {
 // ---- whirl map ----
 void runMap(const std::string& file, double V, const std::string& grid, const std::string& method_s, const std::string& outdir,
-            bool json) {
-    const ordered_json out = analyseMap(file, V, grid, method_s, outdir);
+            bool json, bool force) {
+    const ordered_json out = analyseMap(file, V, grid, method_s, outdir, force);
     if (json) printJson(out);
     else std::cout << fmt::format("{} of {} grid points unstable at V = {:g} m/s; {} boundary points; outputs in {}\n",
                                   out["n_unstable"].get<std::size_t>(), out["critical_damping"].size() * out["x"]["values"].size(),
@@ -452,7 +471,7 @@ void runMap(const std::string& file, double V, const std::string& grid, const st
 }  // namespace
 
 ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method_s,
-                        const std::string& outdir) {
+                        const std::string& outdir, bool force) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
     checkSpeeds(m, {V}, "--v");
     const std::vector<MapAxis> axes = parseMapGrid(grid, m.model, "command line");
@@ -461,7 +480,7 @@ ordered_json analyseMap(const std::string& file, double V, const std::string& gr
     const std::string method = toString(o.solver.method);
     Progress prog{fmt::format("map {} ({})", file, method)};
     o.progress = std::ref(prog);
-    StagedOutputDir od(outdir, "whirl map");  // checked before computing; swapped in at the end
+    StagedOutputDir od(outdir, "whirl map", "--out", modelFileRules(m, force));  // checked before computing; swapped in at the end
     const StabilityMap map = stabilityMap(m.model, V, axes[0], axes[1], o);
     auto unit = [](const MapAxis& a) { return a.kind == "k" ? std::string("N m/rad (modal stiffness)") : std::string("rad/s"); };
     const std::string header = csvHeader(m, method, m.rho) + fmt::format("# stability map at V = {:g} m/s\n", V);
@@ -627,7 +646,9 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_option("--v-range", *vr, "A:B:N: N airspeeds from A to B m/s; default: the file's flutter section");
         c->add_option("--out", *out, "Output directory")->required();
         c->add_flag("--json", *json, "JSON summary on stdout");
-        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json); });
+        auto force = std::make_shared<bool>(false);
+        addForceOption(c, *force);
+        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *force); });
     }
     {
         auto* c = app.add_subcommand("macx", "MACX between the modes of two modal models at one airspeed (e.g. HR vs TM propeller)");
@@ -656,7 +677,9 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_option("--method", *method, "g or pk")->check(CLI::IsMember({"g", "pk"}));
         c->add_option("--out", *out, "Output directory")->required();
         c->add_flag("--json", *json, "JSON summary on stdout");
-        c->callback([=] { runMap(*file, *V, *grid, *method, *out, *json); });
+        auto force = std::make_shared<bool>(false);
+        addForceOption(c, *force);
+        c->callback([=] { runMap(*file, *V, *grid, *method, *out, *json, *force); });
     }
 }
 

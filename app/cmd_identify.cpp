@@ -21,6 +21,7 @@
 #include "whirl/parallel.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
 #include "whirl/sim/trim.hpp"
 #include "whirl/tm_file.hpp"
 #include "whirl/tm_ops.hpp"
@@ -36,7 +37,7 @@ struct IdentifyOptions {
     SpeedOptions speeds;
     double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
     int modes = 3, widths = 50, samples = 50, jobs = 0;
-    bool all_dofs = false, axial = false, json = false, cross_check = false;
+    bool all_dofs = false, axial = false, json = false, cross_check = false, force = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
     std::vector<CLI::Option*> pulse_only;  // options of the pulse runs, refused with --method linear
 };
@@ -89,6 +90,9 @@ void runIdentify(const IdentifyOptions& o) {
     c.trim = o.trim;
     c.pitch_075 = o.pitch * kDegToRad;
     c.v = parseSpeeds(o.speeds, p.operating.v_dive, p.omega * p.tipRadius(), true);
+    limits::checkCount(static_cast<double>(o.samples) * o.widths, limits::kMaxTimeSamples,
+                       "samples per pulse run (--samples-per-width x --record-widths)", "command line", 0, "--samples-per-width");
+    checkOutputFile(o.out, "--out", OutputRules{{o.file}, o.force}, tm::isTmFile);  // before the work
     c.name = std::filesystem::path(o.out).stem().string();
     // points in parallel (each point's runs in parallel when there are fewer points than jobs)
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -137,9 +141,20 @@ void runIdentify(const IdentifyOptions& o) {
     }
 }
 
-void exportCsv(const std::string& file, const std::string& dir) {
-    const tm::TransferMatrixSet t = tm::readTmFile(file);
-    std::filesystem::create_directories(dir);
+// A TM file named on the command line: one that is not a valid TM file is an input error (exit 2, as for the
+// tm_file of a modal model file in `whirl flutter`).
+tm::TransferMatrixSet readTmInput(const std::string& file) {
+    try {
+        return tm::readTmFile(file);
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        throw InputError(file, 0, "", m.rfind(file + ": ", 0) == 0 ? m.substr(file.size() + 2) : m);
+    }
+}
+
+void exportCsv(const std::string& file, const std::string& dir, bool force) {
+    const tm::TransferMatrixSet t = readTmInput(file);
+    StagedOutputDir od(dir, "whirl tm export --csv", "--csv", OutputRules{{file}, force});
     for (std::size_t a = 0; a < t.nV(); ++a) {
         std::ostringstream csv;
         csv << fmt::format("# whirl TM export of {} at V = {:.6g} m/s; frame {}; units {}; rotation {}; mass removed {}; ops: {}\n",
@@ -154,8 +169,9 @@ void exportCsv(const std::string& file, const std::string& dir) {
                 for (int j = 0; j < 6; ++j) csv << fmt::format(",{:.12g},{:.12g}", t.at(a, k, i, j).real(), t.at(a, k, i, j).imag());
             csv << "\n";
         }
-        writeFileAtomic(fmt::format("{}/tm_V{:08.3f}.csv", dir, t.V[a]), csv.str());
+        writeFileAtomic(fmt::format("{}/tm_V{:08.3f}.csv", od.staging(), t.V[a]), csv.str());
     }
+    od.commit();
     spdlog::info("{}: {} CSV files written to {}", file, t.nV(), dir);
 }
 
@@ -169,7 +185,7 @@ std::string fileBytes(const std::string& path) {
 // `whirl tm export --nastran`: the TM set after the export's unit and axes operations as DMIG (nastran_export.hpp)
 void exportNastran(const std::string& file, const NastranExportOptions& o) {
     checkNastranExportOptions(o);
-    tm::TransferMatrixSet t = tm::readTmFile(file);
+    tm::TransferMatrixSet t = readTmInput(file);
     const std::string checksum = tm::dataChecksum(t);
     applyNastranExportFrame(t, o);
     ExportSource src;
@@ -224,6 +240,7 @@ void registerIdentifyCommands(CLI::App& app) {
                       "Half-amplitude theta pulse, relative H change reported: none | one (at the speed nearest V_D) | all"));
         c->add_option("--jobs", o->jobs, "Parallel simulations (0 = all cores)")->check(CLI::NonNegativeNumber);
         c->add_option("--out", o->out, "TM file to write (HDF5)")->required();
+        addForceOption(c, o->force);
         c->add_flag("--json", o->json, "JSON summary on stdout");
         c->callback([o] { runIdentify(*o); });
     }
@@ -231,9 +248,16 @@ void registerIdentifyCommands(CLI::App& app) {
         auto* tmc = app.add_subcommand("tm", "Post-process TM files (thesis §4.1): each operation writes a new file and records itself.");
         tmc->require_subcommand(1);
         auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>();
+        auto force = std::make_shared<bool>(false);
         auto addIO = [&](CLI::App* c) {
             c->add_option("FILE", *in, "TM file (HDF5)")->required()->check(CLI::ExistingFile);
             c->add_option("--out", *out, "TM file to write")->required();
+            addForceOption(c, *force);
+        };
+        // the input read and the output checked before the operation (the output never replaces the input)
+        auto input = [=] {
+            checkOutputFile(*out, "--out", OutputRules{{*in}, *force}, tm::isTmFile);
+            return readTmInput(*in);
         };
         auto* ex = tmc->add_subcommand("export", "One CSV per speed (f, then re/im of the 36 entries, with headers) and/or "
                                                  "DMIG bulk data for NASTRAN SOL 145 (README: DMIG export)");
@@ -248,13 +272,16 @@ void registerIdentifyCommands(CLI::App& app) {
                 for (const char* opt : {"--units", "--turn-xy", "--axes", "--grid", "--refc"})
                     if (ex->count(opt)) throw InputError("command line", 0, opt, "is an option of the DMIG export: give --nastran DIR too");
             if (!nx->dir.empty()) checkNastranExportOptions(*nx);
-            if (!dir->empty()) exportCsv(*in, *dir);
+            if (!dir->empty() && !nx->dir.empty() && normalOutputPath(*dir) == normalOutputPath(nx->dir))
+                throw InputError("command line", 0, "--csv", "give --csv and --nastran different folders (each is written as a whole)",
+                                 *dir);
+            if (!dir->empty()) exportCsv(*in, *dir, nx->force);
             if (!nx->dir.empty()) exportNastran(*in, *nx);
         });
         auto* info = tmc->add_subcommand("info", "Attributes, speeds, frequencies and provenance of a TM file (JSON)");
         info->add_option("FILE", *in, "TM file (HDF5)")->required()->check(CLI::ExistingFile);
         info->callback([=] {
-            const tm::TransferMatrixSet t = tm::readTmFile(*in);
+            const tm::TransferMatrixSet t = readTmInput(*in);
             ordered_json j;
             j["file"] = *in;
             j["V_m_s"] = t.V;
@@ -281,7 +308,7 @@ void registerIdentifyCommands(CLI::App& app) {
         addIO(rm);
         rm->add_flag("--axial", *axial, "Also in x and phi (only when those DOFs were identified)");
         rm->callback([=] {
-            tm::TransferMatrixSet t = tm::readTmFile(*in);
+            tm::TransferMatrixSet t = input();
             removePropellerMass(t, *in, *axial);  // identify: the embedded model's mass, then tm::removeMass
             tm::writeTmFile(*out, t);
         });
@@ -290,21 +317,21 @@ void registerIdentifyCommands(CLI::App& app) {
         addIO(un);
         un->add_option("--to", *to, "SI | t-mm-s")->required();
         un->callback([=] {
-            tm::TransferMatrixSet t = tm::readTmFile(*in);
+            tm::TransferMatrixSet t = input();
             tm::convertUnits(t, *to);
             tm::writeTmFile(*out, t);
         });
         auto* xy = tmc->add_subcommand("turn-xy", "Eq. 4.7-4.8: x and y axes turned by 180 deg");
         addIO(xy);
         xy->callback([=] {
-            tm::TransferMatrixSet t = tm::readTmFile(*in);
+            tm::TransferMatrixSet t = input();
             tm::turnXY180(t);
             tm::writeTmFile(*out, t);
         });
         auto* fl = tmc->add_subcommand("flip-rotation", "Opposite rotation sense (mirror image; corrects thesis Eq. A.2)");
         addIO(fl);
         fl->callback([=] {
-            tm::TransferMatrixSet t = tm::readTmFile(*in);
+            tm::TransferMatrixSet t = input();
             tm::flipRotationSense(t);
             tm::writeTmFile(*out, t);
         });
@@ -313,7 +340,7 @@ void registerIdentifyCommands(CLI::App& app) {
         addIO(mk);
         mk->add_option("--mask", *mask, "1 | 2 | 3")->required()->check(CLI::Range(1, 3));
         mk->callback([=] {
-            tm::TransferMatrixSet t = tm::readTmFile(*in);
+            tm::TransferMatrixSet t = input();
             tm::applyMask(t, *mask);
             tm::writeTmFile(*out, t);
         });
@@ -324,7 +351,10 @@ void registerIdentifyCommands(CLI::App& app) {
         ip->add_option("--v", *vv, "New speeds (m/s)")->delimiter(',')->required();
         ip->add_flag("--quadratic-below", *quad, "Below the first speed scale its TM by (V/V_min)^2 (thesis §3.1.3)");
         ip->add_flag("--extrapolate", *extra, "Allow speeds above the identified range");
-        ip->callback([=] { tm::writeTmFile(*out, tm::interpolateV(tm::readTmFile(*in), *vv, *quad, *extra)); });
+        ip->callback([=] {
+            limits::checkCount(static_cast<double>(vv->size()), limits::kMaxSpeeds, "airspeeds", "command line", 0, "--v");
+            tm::writeTmFile(*out, tm::interpolateV(input(), *vv, *quad, *extra));
+        });
     }
 }
 

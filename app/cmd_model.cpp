@@ -17,6 +17,7 @@
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/blade.hpp"
 
@@ -66,6 +67,7 @@ ordered_json mat6Json(const Mat6& m) {
 void runModes(const std::string& file, const std::vector<double>& omegas_in, int n_modes,
               const std::optional<double>& pitch_deg, bool json) {
     const ModelFile mf = loadModelFile(file);
+    limits::checkCount(static_cast<double>(omegas_in.size()), limits::kMaxRotorSpeeds, "rotational speeds", "command line", 0, "--omega");
     std::vector<double> omegas = omegas_in;
     if (omegas.empty()) omegas.push_back(mf.propeller ? mf.propeller->omega : 0.0);
     for (double w : omegas)
@@ -272,9 +274,10 @@ void printAirframeModes(const AirframeAnalysis& a) {
         std::cout << fmt::format("  {:3d}  {:10.4f} Hz  {}\n", m.mode + 1, m.frequency_hz, m.rigid ? std::string("rigid body") : m.kind);
 }
 
-void runAirframeModes(const std::string& file, const std::optional<int>& n_modes, const std::string& outdir, bool json) {
+void runAirframeModes(const std::string& file, const std::optional<int>& n_modes, const std::string& outdir, bool json, bool force) {
     std::unique_ptr<StagedOutputDir> od;
-    if (!outdir.empty()) od = std::make_unique<StagedOutputDir>(outdir, "whirl modes");  // checked before computing
+    if (!outdir.empty())  // checked before computing
+        od = std::make_unique<StagedOutputDir>(outdir, "whirl modes", "--out", OutputRules{{file}, force});
     const AirframeAnalysis a = analyseAirframe(file, n_modes);
     ordered_json out;
     out["file"] = file;
@@ -408,14 +411,17 @@ void registerModelCommands(CLI::App& app) {
                                      "reading them; airframe_geometry.json (nodes, elements, mode translations, SI) for "
                                      "scripts/plot_modeshape.py");
         c->add_flag("--json", *json, "JSON summary on stdout");
+        auto force = std::make_shared<bool>(false);
+        auto* fo = addForceOption(c, *force);
         c->callback([=] {
             if (airframe::isAirframeFile(*file)) {
                 if (oo->count() || po->count())
                     throw InputError("command line", 0, oo->count() ? "--omega" : "--pitch", "not used for an airframe file");
-                runAirframeModes(*file, no->count() ? std::optional<int>(*n) : std::nullopt, *out, *json);
+                runAirframeModes(*file, no->count() ? std::optional<int>(*n) : std::nullopt, *out, *json, *force);
                 return;
             }
-            if (!out->empty()) throw InputError("command line", 0, "--out", "only for airframe files (kind: airframe)");
+            if (!out->empty() || fo->count())
+                throw InputError("command line", 0, out->empty() ? "--force" : "--out", "only for airframe files (kind: airframe)");
             if (*n > 200) throw InputError("command line", 0, "--modes", "must be in [1, 200] for a blade", std::to_string(*n));
             runModes(*file, *omegas, *n, po->count() ? std::optional<double>(*pitch) : std::nullopt, *json);
         });

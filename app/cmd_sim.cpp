@@ -1,6 +1,7 @@
 // Subcommands of the multibody propeller: `trim` (steady operating points trimmed by collective pitch)
 // and `simulate` (hub-load time series under prescribed hub motion, CSV).
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -11,6 +12,8 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
+#include "whirl/numbers.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 #include "whirl/sim/trim.hpp"
 
@@ -161,13 +164,7 @@ HubMotion parseHubMotion(const std::string& spec) {
         if (parts[1] == kDofNames[i]) dof = i;
     if (dof < 0) bad();
     double a = 0, b = 0;
-    try {
-        a = std::stod(parts[2]);
-        b = std::stod(parts[3]);
-    } catch (...) {
-        bad();
-    }
-    if (!(b > 0)) bad();
+    if (!parseReal(parts[2], a) || !parseReal(parts[3], b) || !(b > 0)) bad();  // decimal, finite (no nan)
     if (parts[0] == "pulse") return HubMotion::raisedCosine(dof, a, b, 0.0);
     if (parts[0] == "harmonic") {
         std::array<double, 6> amp{}, f{}, ph{};
@@ -179,12 +176,16 @@ HubMotion parseHubMotion(const std::string& spec) {
     return HubMotion::none();
 }
 
-void runSimulate(const Common& o, double v, const std::string& motion, double t_end, double dt, const std::string& out_file) {
+void runSimulate(const Common& o, double v, const std::string& motion, double t_end, double dt, const std::string& out_file,
+                 bool force) {
+    checkOutputFile(out_file, "--out", OutputRules{{o.file}, force},
+                    [](const std::string& f) { return firstLineStartsWith(f, "# whirl simulate"); });
     const PropellerDefinition p = loadPropeller(o.file);
     SimSettings set = settingsOf(o, p);
     const HubMotion hm = parseHubMotion(motion);
     if (!(t_end > 0) || !(dt > 0) || dt > t_end)
         throw InputError("command line", 0, "--dt", "need 0 < dt <= t-end", fmt::format("dt {:g}, t-end {:g}", dt, t_end));
+    limits::checkCount(std::floor(t_end / dt) + 1, limits::kMaxTimeSamples, "output samples (--t-end / --dt)", "command line", 0, "--dt");
     TrimPoint tp;
     if (!o.trim.empty()) {
         if (o.pitch_opt->count()) throw InputError("command line", 0, "--pitch", "give either --trim or --pitch");
@@ -265,7 +266,9 @@ void registerSimCommands(CLI::App& app) {
         c->add_option("--t-end", *t_end, "Simulated time (s)");
         c->add_option("--dt", *dt, "Output sample interval (s)");
         c->add_option("--out", *out, "CSV file to write")->required();
-        c->callback([=] { runSimulate(*o, *v, *motion, *t_end, *dt, *out); });
+        auto force = std::make_shared<bool>(false);
+        addForceOption(c, *force);
+        c->callback([=] { runSimulate(*o, *v, *motion, *t_end, *dt, *out, *force); });
     }
 }
 

@@ -92,10 +92,27 @@ std::pair<int, int> parseShard(const std::string& text) {
     return {i, n};
 }
 
+// The inputs of a study's run (none of its outputs may replace one): the study, structure and propeller files.
+OutputRules studyRules(const Study& st, bool force) { return OutputRules{{st.file, st.structure_file, st.propeller_file}, force}; }
+
+// Whether `dir` holds a sweep of an older Whirl (written before the folder marker): its manifest or shard records.
+bool olderSweep(const std::string& dir) {
+    try {
+        if (fs::exists(dir + "/manifest.json") &&
+            ordered_json::parse(schema::readTextFile(dir + "/manifest.json")).value("format", "") == "whirl-sweep-manifest")
+            return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+    return fs::is_directory(dir + "/shards");
+}
+
 // The study's TM sets into `dir`: the whole sweep, or shard I of N; under MPI shared by the ranks. Ranks > 0
-// get nothing back (rank 0 writes and reports everything).
-std::optional<identify::SweepResult> sweepStudy(const Study& st, const std::string& dir, int jobs, bool quick, int shard = 0,
-                                                int shards = 0) {
+// get nothing back (rank 0 writes and reports everything). The folder is claimed first (claimOutputFolder: a
+// folder of other files is refused unless force).
+std::optional<identify::SweepResult> sweepStudy(const Study& st, const std::string& dir_in, int jobs, bool quick, bool force,
+                                                int shard = 0, int shards = 0) {
+    const std::string dir = normalOutputPath(dir_in);
     identify::SweepOptions o;
     o.out_dir = dir;
     o.jobs = jobs;
@@ -114,10 +131,14 @@ std::optional<identify::SweepResult> sweepStudy(const Study& st, const std::stri
     for (const auto& c : configs) points += c.v.size();
     spdlog::info("{}: {} TM sets, {} points (speed x case){}{}{}", st.file, configs.size(), points, quick ? ", quick variant" : "",
                  shards ? fmt::format(", shard {}/{}", shard, shards) : "", mpi::size() > 1 ? fmt::format(", {} MPI ranks", mpi::size()) : "");
-    if (mpi::size() == 1) return identify::sweep(configs, o);
+    if (mpi::size() == 1) {
+        claimOutputFolder(dir, "whirl sweep", "--out", studyRules(st, force), olderSweep);
+        return identify::sweep(configs, o);
+    }
     o.distribute = mpi::distributor();
     o.ranks = mpi::size();
     try {
+        claimOutputFolder(dir, "whirl sweep", "--out", studyRules(st, force), olderSweep);
         return identify::sweep(configs, o);
     } catch (const InputError&) {
         if (!mpi::announced()) mpi::announce(2);
@@ -132,7 +153,7 @@ std::optional<identify::SweepResult> sweepStudy(const Study& st, const std::stri
 struct SweepArgs {
     std::string file, out, shard, merge;
     int jobs = 0;
-    bool quick = false, json = false;
+    bool quick = false, json = false, force = false;
 };
 
 void printSweepJson(const identify::SweepResult& res, ordered_json j) {
@@ -175,7 +196,7 @@ void runSweepCommand(const SweepArgs& a) {
     int shard = 0, shards = 0;
     if (!a.shard.empty()) std::tie(shard, shards) = parseShard(a.shard);
     const Study st = loadStudy(a.file);
-    const auto res = sweepStudy(st, a.out, a.jobs, a.quick, shard, shards);
+    const auto res = sweepStudy(st, a.out, a.jobs, a.quick, a.force, shard, shards);
     if (!res) return;  // a rank > 0
     if (!a.json) {
         for (const auto& r : res->cases)
@@ -509,18 +530,20 @@ std::string liftLagSection(const std::vector<std::pair<const StudyCase*, const S
 struct RunOptions {
     std::string file, out;
     int jobs = 0;
-    bool quick = false, json = false, plots = true;
+    bool quick = false, json = false, plots = true, force = false;
 };
 
 void runStudy(const RunOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     Study st = loadStudy(o.file);
     if (st.structure_file.empty()) throw InputError(o.file, 0, "structure_file", "whirl run needs a structure file");
-    const std::string dir = o.out.empty() ? "run-" + st.name + (o.quick ? "-quick" : "") : o.out;
+    const std::string dir = normalOutputPath(o.out.empty() ? "run-" + st.name + (o.quick ? "-quick" : "") : o.out);
     const std::string log = dir + "/plots/plot.log";
     const std::string structure_source = st.structure_file;
     std::string geometry;  // airframe_geometry.json of an airframe structure (empty: none)
     if (mpi::rank() == 0) {
+        // the folder of an older Whirl's run (before the marker): its TM sweep
+        claimOutputFolder(dir, "whirl run", "--out", studyRules(st, o.force), [](const std::string& d) { return olderSweep(d + "/tm"); });
         fs::create_directories(dir + "/plots");
         std::ofstream(log, std::ios::trunc).close();
         // an airframe stick model: its modal model (the file the analyses are generated from) first
@@ -533,7 +556,7 @@ void runStudy(const RunOptions& o) {
     spdlog::info("whirl run {} -> {}{}", o.file, dir, o.quick ? " (quick)" : "");
 
     // 1. TM sets (cached, resumable)
-    const auto swept = sweepStudy(st, dir + "/tm", o.jobs, o.quick);
+    const auto swept = sweepStudy(st, dir + "/tm", o.jobs, o.quick, o.force);
     if (!swept) return;  // a rank > 0 of an MPI job: rank 0 does the rest
     const auto& sweep = swept->cases;
     const auto configs = studyConfigs(st, o.quick);
@@ -1106,6 +1129,7 @@ void registerStudyCommands(CLI::App& app) {
                       "I/N: compute only shard I of N (1-based; point k, counted from 0, belongs to shard k mod N + 1); I "
                       "or N left out (/N, slurm): SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT");
         c->add_option("--merge", a->merge, "DIR: join the shards in DIR into the TM files and manifest (all must be done)");
+        addForceOption(c, a->force);
         c->callback([a] { runSweepCommand(*a); });
     }
     {
@@ -1119,6 +1143,7 @@ void registerStudyCommands(CLI::App& app) {
         c->add_flag("--quick", o->quick, "The study's quick variant (fewer speeds, shorter record; CI)");
         c->add_flag("--json", o->json, "JSON summary on stdout");
         c->add_flag("--plots,!--no-plots", o->plots, "PNG plots with scripts/*.py (default on; --no-plots: no Python needed)");
+        addForceOption(c, o->force);
         c->callback([o] {
             if (o->file.empty()) o->file = dataDir("models") + "/study-2dof.yaml";
             runStudy(*o);

@@ -61,11 +61,13 @@ sim::PylonDefinition pylonOf(const std::string& file) {
 std::string num(double x, const char* f = "{:.6g}") { return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : "nan"; }
 ordered_json jnum(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); }
 
-void runValidate(const std::string& file, const std::string& out_in, const std::vector<double>& speeds_in, int jobs, bool json) {
+void runValidate(const std::string& file, const std::string& out_in, const std::vector<double>& speeds_in, int jobs, bool json,
+                 bool force) {
     const Study st = loadStudy(file);
     if (!st.has_validate && speeds_in.empty())
         throw InputError(file, 0, "validate", "the study has no validate section (or give --v)");
-    const std::string out = out_in.empty() ? "validate-" + st.name : out_in;
+    const std::string out = normalOutputPath(out_in.empty() ? "validate-" + st.name : out_in);
+    claimOutputFolder(out, "whirl validate", "--out", OutputRules{{file, st.structure_file, st.propeller_file}, force});
     const sim::PylonDefinition pylon = pylonOf(st.structure_file);
     const sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
     validate::PylonValidationSettings s;
@@ -164,7 +166,9 @@ void registerValidateCommand(CLI::App& app) {
     c->add_option("--v", *v, "Speeds (m/s) instead of the study's validate.speeds")->delimiter(',');
     c->add_option("--jobs", *jobs, "Speeds in parallel (0 = all cores)")->check(CLI::NonNegativeNumber);
     c->add_flag("--json", *json, "JSON on stdout");
-    c->callback([=] { runValidate(file->empty() ? dataDir("models") + "/study-2dof.yaml" : *file, *out, *v, *jobs, *json); });
+    auto force = std::make_shared<bool>(false);
+    addForceOption(c, *force);
+    c->callback([=] { runValidate(file->empty() ? dataDir("models") + "/study-2dof.yaml" : *file, *out, *v, *jobs, *json, *force); });
 }
 
 }  // namespace whirl::app

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "whirl/flutter/model_file.hpp"
+#include "whirl/io.hpp"
 
 namespace whirl::app {
 
@@ -40,10 +41,18 @@ std::vector<double> parseRange(const std::string& s, const std::string& opt);
 constexpr double kMaxAdvanceRatio = 10.0;
 std::vector<double> parseSpeeds(const SpeedOptions& o, double v_dive, double tip_speed, bool increasing);
 
+// --force: an output file or folder that Whirl did not write may be replaced (never an input of the run; io.hpp
+// OutputRules). One description for every command.
+CLI::Option* addForceOption(CLI::App* c, bool& force);
+// The rules of a run's outputs on a modal model file: its inputs are the file, its propellers' files (propeller or
+// TM file), its NASTRAN structure files and its Q(k) cache.
+whirl::OutputRules modelFileRules(const flutter::ModalModelFile& m, bool force);
+
 // Flutter analysis of a modal model file (`whirl flutter`): V-g-f CSV per mode, vgf.h5 and flutter.json in
 // outdir; returns the JSON. speeds empty: the file's flutter section. method "" = the file's, "g" or "pk".
+// force: outdir may be a folder Whirl did not write (modelFileRules).
 nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string& method, const std::vector<double>& speeds,
-                                      const std::string& outdir);
+                                      const std::string& outdir, bool force = false);
 // Throws whirl::Error naming `input` and the JSON path of the first NaN or infinite number in j (results are
 // checked before they are written: a non-finite value is never written as a JSON null).
 void requireFinite(const nlohmann::ordered_json& j, const std::string& input, const std::string& path = "");
@@ -66,7 +75,7 @@ std::string exportAirframeStructure(const std::string& file, const std::string& 
 
 // Stability map (`whirl map`): map.csv, boundary.csv, map.json in outdir; returns the JSON.
 nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method,
-                                  const std::string& outdir);
+                                  const std::string& outdir, bool force = false);
 
 // The resolver of `propeller_file` keys in modal model files (sim::loadPropeller; cmd_flutter.cpp).
 flutter::PropellerFileResolver propellerFileResolver();

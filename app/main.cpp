@@ -14,6 +14,8 @@
 #include "mpi.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
+#include "whirl/numbers.hpp"
 #include "whirl/log.hpp"
 
 namespace whirl::app {
@@ -25,13 +27,23 @@ void addSpeedOptions(CLI::App* c, SpeedOptions& o) {
     c->add_option("--vd-range", o.vd_range, "FROM:TO:STEP in multiples of V_D (operating.v_dive), e.g. 0.2:1.4:0.05");
 }
 
+namespace {
+// "A:B:C" -> its three fields when each is a decimal number (numbers.hpp), else false
+bool threeNumbers(const std::string& s, double& a, double& b, double& c) {
+    const auto p1 = s.find(':'), p2 = p1 == std::string::npos ? p1 : s.find(':', p1 + 1);
+    if (p2 == std::string::npos || s.find(':', p2 + 1) != std::string::npos) return false;
+    return parseReal(std::string_view(s).substr(0, p1), a) && parseReal(std::string_view(s).substr(p1 + 1, p2 - p1 - 1), b) &&
+           parseReal(std::string_view(s).substr(p2 + 1), c);
+}
+}  // namespace
+
 std::vector<double> parseRange(const std::string& s, const std::string& opt) {
-    double a = 0, b = 0;
-    int n = 0;
-    char c1 = 0, c2 = 0, extra = 0;
-    if (std::sscanf(s.c_str(), "%lf%c%lf%c%d%c", &a, &c1, &b, &c2, &n, &extra) != 5 || c1 != ':' || c2 != ':' || n < 2 ||
-        !(b > a) || a < 0 || n > 10001)
-        throw InputError("command line", 0, opt, "expected A:B:N (m/s) with 0 <= A < B and 2 <= N <= 10001", "'" + s + "'");
+    double a = 0, b = 0, nd = 0;
+    const std::string rule = fmt::format("expected A:B:N (m/s) with 0 <= A < B and 2 <= N <= {}", limits::kMaxSpeeds);
+    if (!threeNumbers(s, a, b, nd) || nd != std::floor(nd) || nd < 2 || !(b > a) || a < 0)
+        throw InputError("command line", 0, opt, rule, "'" + s + "'");
+    limits::checkCount(nd, limits::kMaxSpeeds, "airspeeds", "command line", 0, opt);
+    const int n = static_cast<int>(nd);
     std::vector<double> v;
     for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
     return v;
@@ -48,16 +60,15 @@ std::vector<double> parseSpeeds(const SpeedOptions& o, double v_dive, double tip
     }
     if (!o.vd_range.empty()) {
         opt = "--vd-range";
-        double a, b, st;
-        char c1, c2;
-        std::istringstream is(o.vd_range);
-        if (!(is >> a >> c1 >> b >> c2 >> st) || c1 != ':' || c2 != ':' || !(st > 0) || !(b >= a) || (b - a) / st > 10000)
-            throw InputError("command line", 0, opt, "expected FROM:TO:STEP in multiples of V_D, FROM <= TO, STEP > 0, at most 10001 speeds",
-                             o.vd_range);
+        double a = 0, b = 0, st = 0;
+        if (!threeNumbers(o.vd_range, a, b, st) || !(st > 0) || !(b >= a))
+            throw InputError("command line", 0, opt, "expected FROM:TO:STEP in multiples of V_D, FROM <= TO, STEP > 0", o.vd_range);
+        limits::checkCount(std::floor((b - a) / st + 1e-9) + 1, limits::kMaxSpeeds, "airspeeds", "command line", 0, opt);
         const int n = static_cast<int>(std::floor((b - a) / st + 1e-9));
         for (int i = 0; i <= n; ++i) out.push_back((a + i * st) * v_dive);
     }
     if (out.empty()) throw InputError("command line", 0, "--v", "give the flight speeds with --v, --v-range or --vd-range");
+    limits::checkCount(static_cast<double>(out.size()), limits::kMaxSpeeds, "airspeeds", "command line", 0, opt);
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (!(out[i] > 0)) throw InputError("command line", 0, opt, "flight speeds must be > 0 m/s", fmt::format("{:g}", out[i]));
         if (increasing && i > 0 && !(out[i] > out[i - 1])) throw InputError("command line", 0, opt, "flight speeds must increase");
@@ -137,7 +148,33 @@ std::string suggestionFor(const CLI::App& app, int argc, char** argv) {
 
 namespace {
 int run(int argc, char** argv);
+
+// Every option's values, checked in one place: an empty value (`--v-range ''`, `--omega ''`) is an error, never
+// the default; numbers are decimal (whirl/numbers.hpp: CLI11 alone takes 0x1p3, nan and inf as
+// reals and reads 010 as octal 8), integers passed on in decimal.
+void checkOptionValues(CLI::App& app) {
+    for (CLI::Option* o : app.get_options()) {
+        if (o->get_type_size() == 0) continue;  // a flag
+        const std::string type = o->get_type_name();
+        const bool integer = type.find("INT") != std::string::npos, real = type.find("FLOAT") != std::string::npos;
+        o->check(CLI::Validator(
+            [integer, real](std::string& v) -> std::string {
+                if (v.empty()) return "an empty value (give one, or leave the option out for its default)";
+                if (integer) {
+                    long long n = 0;
+                    if (!whirl::parseInteger(v, n)) return "expected a decimal integer, got '" + v + "'";
+                    v = std::to_string(n);
+                } else if (real) {
+                    double x = 0;
+                    if (!whirl::parseReal(v, x)) return "expected a finite decimal number, got '" + v + "'";
+                }
+                return {};
+            },
+            "", "value"));
+    }
+    for (CLI::App* sc : app.get_subcommands([](CLI::App*) { return true; })) checkOptionValues(*sc);
 }
+}  // namespace
 
 int main(int argc, char** argv) {
     whirl::app::mpi::init(&argc, &argv);  // only under an MPI launcher
@@ -182,6 +219,7 @@ int run(int argc, char** argv) {
             for (auto it = j.begin(); it != j.end(); ++it) std::cout << it.key() << ": " << it.value().get<std::string>() << "\n";
     });
 
+    checkOptionValues(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -192,15 +230,13 @@ int run(int argc, char** argv) {
         return rc == 0 ? 0 : 2;
     } catch (const whirl::app::QuietExit& e) {
         return e.code;
-    } catch (const whirl::InputError& e) {
-        if (rank == 0) std::cerr << "error: " << e.what() << std::endl;
-        return 2;
-    } catch (const whirl::Error& e) {
-        std::cerr << "error: " << (rank ? fmt::format("rank {}: ", rank) : "") << e.what() << std::endl;
-        return 1;
     } catch (const std::exception& e) {
-        std::cerr << "error: internal: " << (rank ? fmt::format("rank {}: ", rank) : "") << e.what() << std::endl;
-        return 1;
+        // the exit code of the original exception (whirl::exitCodeOf: errors passed on from workers carry it)
+        const int code = whirl::exitCodeOf(e);
+        if (code == 2 && rank != 0) return 2;  // input errors: rank 0 reports them
+        std::cerr << "error: " << (whirl::isInternal(e) ? "internal: " : "") << (rank ? fmt::format("rank {}: ", rank) : "")
+                  << e.what() << std::endl;
+        return code;
     }
     return 0;
 }

@@ -136,12 +136,13 @@ identify::SweepDistributor distributor() {
             return static_cast<long long>(k);
         };
         std::atomic<bool> failed{false};
+        std::atomic<int> code{1};  // the exit code of the first failure (whirl::exitCodeOf: 2 for an input error)
         auto finish = [&](std::size_t k, double dt, int r) {
             try {
                 done(k, dt, r);
             } catch (const std::exception& e) {
                 spdlog::error("sweep: {}", e.what());
-                failed = true;
+                if (!failed.exchange(true)) code = exitCodeOf(e);
             }
         };
         std::vector<std::thread> threads;
@@ -155,7 +156,7 @@ identify::SweepDistributor distributor() {
                         plan.compute(static_cast<std::size_t>(k));
                     } catch (const std::exception& e) {
                         spdlog::error("sweep: rank 0: {}: {}", plan.what(static_cast<std::size_t>(k)), e.what());
-                        failed = true;
+                        if (!failed.exchange(true)) code = exitCodeOf(e);
                         return;
                     }
                     finish(static_cast<std::size_t>(k), seconds(t0), 0);
@@ -181,7 +182,7 @@ identify::SweepDistributor distributor() {
             MPI_Send(&k, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagReply, MPI_COMM_WORLD);
         }
         for (auto& t : threads) t.join();
-        if (failed) abort(1);
+        if (failed) abort(code);
     };
 }
 
@@ -192,6 +193,7 @@ void work(const identify::SweepPlan& plan, int jobs) {
     std::deque<std::pair<std::size_t, double>> finished;
     bool closed = false;
     std::atomic<bool> failed{false};
+    std::atomic<int> code{1};  // the exit code of the first failure (whirl::exitCodeOf)
     std::vector<std::thread> threads;
     for (int t = 0; t < jobs; ++t)
         threads.emplace_back([&] {
@@ -209,7 +211,7 @@ void work(const identify::SweepPlan& plan, int jobs) {
                     plan.compute(k);
                 } catch (const std::exception& e) {
                     spdlog::error("sweep: rank {}: {}: {}", g_rank, plan.what(k), e.what());
-                    failed = true;
+                    if (!failed.exchange(true)) code = exitCodeOf(e);
                     cv.notify_all();
                     return;
                 }
@@ -239,7 +241,7 @@ void work(const identify::SweepPlan& plan, int jobs) {
             cv.wait(l, [&] { return failed || !finished.empty(); });
             if (failed) {
                 l.unlock();
-                abort(1);
+                abort(code);
             }
             f = finished.front();
             finished.pop_front();

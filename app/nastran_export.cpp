@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "commands.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
@@ -79,6 +80,7 @@ void addNastranExportOptions(CLI::App* c, NastranExportOptions& o) {
         ->delimiter(',');
     c->add_option("--grid", o.grid, "Grid ID of the hub node: the DMIG rows/columns are (grid, components 1..6)");
     c->add_option("--refc", o.refc, "Reference chord of the AERO card (chosen units): the index lists k = omega REFC / (2 V)");
+    addForceOption(c, o.force);
 }
 
 void checkNastranExportOptions(const NastranExportOptions& o) {
@@ -112,7 +114,7 @@ void applyNastranExportFrame(tm::TransferMatrixSet& t, const NastranExportOption
 
 void writeNastranExport(const tm::TransferMatrixSet& t, const NastranExportOptions& o, const ExportSource& src,
                         bool frequencyIndependent) {
-    StagedOutputDir out(o.dir, src.producer, "--nastran");
+    StagedOutputDir out(o.dir, src.producer, "--nastran", OutputRules{{src.file}, o.force});
     const tm::UnitFactors uf = tm::unitFactorsToSi(t.units);
     const bool si = t.units == "SI";
     const std::string vUnit = si ? "m/s" : "mm/s";

@@ -30,10 +30,11 @@ struct NastranExportOptions {
     std::vector<double> axes;  // --axes: 9 numbers, rows = the structure's axes in P (after --turn-xy)
     int grid = 0;              // --grid ID of the hub node
     double refc = 0.0;         // --refc: the AERO card's reference chord in the chosen units (k = omega REFC / (2 V))
+    bool force = false;        // --force: DIR may be a folder Whirl did not write (whirl/io.hpp OutputRules)
     CLI::Option* dir_opt = nullptr;
 };
 
-// Adds --nastran, --units, --turn-xy, --axes, --grid, --refc to a subcommand.
+// Adds --nastran, --units, --turn-xy, --axes, --grid, --refc and --force to a subcommand.
 void addNastranExportOptions(CLI::App* c, NastranExportOptions& o);
 
 // Checks the options (InputError naming the option and the rule: --grid >= 1, --units SI | t-mm-s, --axes 9

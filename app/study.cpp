@@ -14,6 +14,7 @@
 #include "whirl/dlm/model_input.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
 #include "whirl/sim/blade.hpp"
 #include "whirl/sim/trim.hpp"
 
@@ -140,7 +141,7 @@ const Schema& flutterSchema() {
                   "structure file's own");
         s.real("v_min", "m/s", "Lowest airspeed; default: the structure file's flutter.v_min").positive();
         s.real("v_max", "m/s", "Highest airspeed; default: the structure file's flutter.v_max").positive();
-        s.integer("n_speeds", "Airspeeds; default: the structure file's flutter.n_speeds").atLeast(2).atMost(100000);
+        s.integer("n_speeds", "Airspeeds; default: the structure file's flutter.n_speeds").atLeast(2).atMost(static_cast<double>(limits::kMaxSpeeds));
         s.choice("steady_loads", {"none", "gimbal_pitch_yaw", "gimbal_yaw_pitch", "rotation_vector"},
                  "Steady-load term of the TM analyses (the attachment key `steady_loads` of the generated models, "
                  "docs/steady-loads.md): none = the thesis' method (hub-fixed loads only); gimbal_pitch_yaw = the 2-DOF "
@@ -178,7 +179,7 @@ const Schema& quickSchema() {
         s.reals("speeds", "x V_D", "Speeds").req();
         s.integer("record_widths", "Record length in pulse widths").def(20.0).atLeast(2).atMost(1000);
         s.integer("samples_per_width", "Samples per pulse width").def(40.0).atLeast(8).atMost(100000);
-        s.integer("n_speeds", "Flutter airspeeds").def(61.0).atLeast(2).atMost(100000);
+        s.integer("n_speeds", "Flutter airspeeds").def(61.0).atLeast(2).atMost(static_cast<double>(limits::kMaxSpeeds));
         s.text("map_grid", "Map grid (required when the study has maps)");
         return s;
     }();
@@ -213,8 +214,10 @@ std::vector<double> rangeSpeeds(const Record& r, double v_dive) {
     const double a = r.real("from"), b = r.real("to"), st = r.real("step");
     if (b < a) r.fail("to", "must be >= from", fmt::format("{:g}", b));
     const double count = std::floor((b - a) / st + 1e-9);
-    if (!std::isfinite(count) || count > 10000.0)
-        r.fail("step", "gives more than 10001 speeds: a larger step, please", fmt::format("{:g}", st));
+    if (!std::isfinite(count) || count + 1 > static_cast<double>(limits::kMaxSpeeds))
+        r.fail("step", fmt::format("gives more than {} speeds (Whirl's stated limit, README \"Limits\"): a larger step, please",
+                                   limits::kMaxSpeeds),
+               fmt::format("{:g}", st));
     const int n = static_cast<int>(count);
     std::vector<double> v;
     for (int i = 0; i <= n; ++i) v.push_back((a + i * st) * v_dive);
@@ -292,6 +295,9 @@ Study loadStudy(const std::string& path) {
     set.pulse.amplitude = pr.real("amplitude");
     set.pulse.samples_per_width = pr.integer("samples_per_width");
     set.pulse.record_widths = pr.integer("record_widths");
+    limits::checkCount(static_cast<double>(set.pulse.samples_per_width) * set.pulse.record_widths, limits::kMaxTimeSamples,
+                       "samples per pulse run (samples_per_width x record_widths)", pr.file(), pr.line("samples_per_width"),
+                       pr.path("samples_per_width"));
     set.sim.rho = sr.has("rho") ? sr.real("rho") : prop.operating.rho;
     set.sim.accuracy = sr.real("accuracy");
     set.sim.step = sim::parseStepPolicy(sr.text("step"));
@@ -434,6 +440,9 @@ Study loadStudy(const std::string& path) {
         }
         st.quick_record_widths = q.integer("record_widths");
         st.quick_samples_per_width = q.integer("samples_per_width");
+        limits::checkCount(static_cast<double>(st.quick_samples_per_width) * st.quick_record_widths, limits::kMaxTimeSamples,
+                           "samples per pulse run (samples_per_width x record_widths)", q.file(), q.line("samples_per_width"),
+                           q.path("samples_per_width"));
         st.quick_n_speeds = q.integer("n_speeds");
         if (q.has("map_grid")) st.quick_map_grid = q.text("map_grid");
         else if (std::any_of(st.maps.begin(), st.maps.end(), [](const StudyMap& m) { return m.quick; }))

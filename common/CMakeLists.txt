@@ -10,6 +10,7 @@ add_library(whirl_common
   src/tm_ops.cpp
   src/hdf5_io.cpp
   src/roots.cpp
+  src/numbers.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(whirl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_common PUBLIC yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)

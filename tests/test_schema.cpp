@@ -90,6 +90,14 @@ TEST(Schema, ErrorsNameFileLineKeyAndRule) {
         {"n: 3\nitems:\n  - {x: 1}\n  - {y: 1}\n", "items[1].y", "unknown key", 4},
         {"n: 3\nsub: {a: 10}\n", "sub.x", "required key is missing", 2},
         {"n: 3\nn: 4\n", "n", "key given twice", 2},
+        // issue 15: a key without a value is not its default; numbers are decimal and whole
+        {"n: 3\nf:\n", "f", "the key has no value: give one, or leave the key out for its default (0.5)", 2},
+        {"n: 3\nf: ~\n", "f", "the key has no value", 2},
+        {"n:\n", "n", "required key has no value", 1},
+        {"n: 3\nf: 0x1p-2\n", "f", "expected a finite number", 2},
+        {"n: 0x3\n", "n", "expected an integer", 1},
+        {"n: 3\nf: .nan\n", "f", "expected a finite number", 2},
+        {"n: 3\nf: 0.25abc\n", "f", "expected a finite number", 2},
     };
     for (const auto& c : cases) {
         const InputError e = errorOf(c.text);

@@ -174,3 +174,34 @@ TEST(BladeAlone, SoftBladeWithTorsionFluttersOnItsOwn) {
     const TrimPoint c = trimPropeller(soft, set, TrimLaw::Windmill, soft.operating, 80.0);
     EXPECT_TRUE(c.blade.stable) << c.blade.kind << " " << c.blade.max_real_1_s;
 }
+
+// Issue 15: an exception of the residual function passes through KINSOL as it was thrown. An InputError stays
+// one (exit 2); any other exception comes back as "WHAT: the residual function failed: ITS MESSAGE", carrying it
+// (std::nested_exception). Before: always Error("WHAT: the residual function failed"), the message and the class lost.
+TEST(NonlinearSolve, ResidualExceptionsKeepTheirClassAndText) {
+    const auto fail = [](auto e) {
+        return [e](const std::vector<double>& x, std::vector<double>& r) {
+            r[0] = x[0] - 1.0;
+            if (x[0] > 0.5) throw e;  // after KINSOL's first steps
+        };
+    };
+    try {
+        solveNonlinear(fail(InputError("p.yaml", 12, "aero.cl_alpha", "must be > 0")), {0.0}, 1e-10, "trim");
+        ADD_FAILURE() << "no exception";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "p.yaml:12: key 'aero.cl_alpha': must be > 0");
+        EXPECT_EQ(exitCodeOf(e), 2);
+    }
+    try {
+        solveNonlinear(fail(Error("strip 3: stalled")), {0.0}, 1e-10, "trim");
+        ADD_FAILURE() << "no exception";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "trim: the residual function failed: strip 3: stalled");
+        EXPECT_EQ(exitCodeOf(e), 1);
+        EXPECT_FALSE(isInternal(e));
+    }
+    // converges when nothing throws (x = 1)
+    const NonlinearResult ok = solveNonlinear([](const std::vector<double>& x, std::vector<double>& r) { r[0] = x[0] - 1.0; }, {0.0},
+                                              1e-10, "trim");
+    EXPECT_NEAR(ok.x[0], 1.0, 1e-9);
+}

@@ -1,4 +1,5 @@
 #include "whirl/schema.hpp"
+#include "whirl/numbers.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -45,16 +46,7 @@ std::string scalarText(const YAML::Node& n) {
 }
 int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
-bool parseDouble(const YAML::Node& n, double& v) {
-    if (!n.IsScalar()) return false;
-    const std::string& s = n.Scalar();
-    if (s.empty()) return false;
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str()) return false;
-    while (*end == ' ') ++end;
-    return *end == '\0' && std::isfinite(v);
-}
+bool parseDouble(const YAML::Node& n, double& v) { return n.IsScalar() && parseReal(n.Scalar(), v); }
 bool parseBool(const YAML::Node& n, bool& v) {
     if (!n.IsScalar()) return false;
     const std::string& s = n.Scalar();
@@ -300,10 +292,11 @@ void Record::validate() const {
         if (!seen.insert(name).second) throw InputError(doc_->file, ln, path(name), "key given twice");
         // a copy (a cheap handle): yaml-cpp's iterator-> returns a proxy, a reference would dangle (ASan, issue 13)
         const YAML::Node v = it->second;
-        if (v.IsNull()) {
-            if (k->required) throw InputError(doc_->file, ln, path(name), "required key has no value");
-            continue;
-        }
+        if (v.IsNull())  // `key:` (or ~, null) would silently mean the default: say so instead
+            throw InputError(doc_->file, ln, path(name),
+                             k->required ? "required key has no value"
+                                         : "the key has no value: give one, or leave the key out for its default" +
+                                               (k->default_value ? " (" + *k->default_value + ")" : std::string()));
         const int vl = lineOf(v) ? lineOf(v) : ln;
         auto bad = [&](const std::string& rule) { throw InputError(doc_->file, vl, path(name), rule, scalarText(v)); };
         switch (k->type) {

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "whirl/error.hpp"
+#include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 #include "hdf5_lock.hpp"
 
@@ -145,29 +146,8 @@ std::string trimChecksum(const TransferMatrixSet& t) {
 }
 
 
-// RAII handle for HDF5 ids.
-struct Hid {
-    hid_t id = -1;
-    herr_t (*close)(hid_t) = nullptr;
-    Hid(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
-    Hid(const Hid&) = delete;
-    Hid& operator=(const Hid&) = delete;
-    ~Hid() {
-        if (id >= 0 && close) close(id);
-    }
-    operator hid_t() const { return id; }
-    bool ok() const { return id >= 0; }
-};
-
-struct QuietHdf5 {  // HDF5 prints its own error stack otherwise
-    H5E_auto2_t func = nullptr;
-    void* data = nullptr;
-    QuietHdf5() {
-        H5Eget_auto2(H5E_DEFAULT, &func, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    }
-    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-};
+using detail::Hid;
+using detail::QuietHdf5;
 
 // ---- writing ----
 class Writer {
@@ -314,8 +294,7 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
     tm.validate(path);
     tm.validateAttributes(path);
     const QuietHdf5 quiet;
-    const std::string tmp = uniqueTempName(path);  // unique per process, thread and call
-    try {
+    {
         // attributes in dense storage (HDF5 1.8 format) when an embedded text exceeds the 64 KiB limit of
         // compact attributes
         Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose), fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
@@ -326,8 +305,7 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
             H5Pset_obj_track_times(fcpl, 0);  // no times in the root group's header: byte-identical files
             H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
         }
-        Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl), H5Fclose);
-        if (!file.ok()) throw Error(fmt::format("{}: cannot create the HDF5 file", tmp));
+        detail::MemoryFile file(path, fcpl, fapl);  // written to `path` by commit() (hdf5_lock.hpp)
         Writer w(file, path);
         const hsize_t nV = tm.nV(), nf = tm.nf();
         w.dataset(file, "V", {nV}, tm.V.data());
@@ -396,14 +374,7 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm_in) {
         w.str("H_checksum", checksum(tm.H));
         w.str("checksum", dataChecksum(tm));
         w.str("trim_checksum", trimChecksum(tm));
-        if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw Error(fmt::format("{}: flush failed", tmp));
-    } catch (...) {
-        std::remove(tmp.c_str());
-        throw;
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw Error(fmt::format("{}: cannot rename the temporary file into place", path));
+        file.commit();
     }
 }
 
@@ -427,23 +398,9 @@ std::string dataChecksum(const TransferMatrixSet& t) {
     return f.hex();
 }
 
-TransferMatrixSet readTmFile(const std::string& path) {
-    const std::lock_guard<std::recursive_mutex> hdf5_lock(detail::hdf5Mutex());  // libhdf5 is not thread-safe
-    const QuietHdf5 quiet;
-    {
-        std::error_code ec;
-        if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-            throw Error(fmt::format("{}: not a regular file (a folder, FIFO or device cannot be a TM file)", path));
-    }
-    {
-        std::FILE* f = std::fopen(path.c_str(), "rb");
-        if (!f) throw Error(fmt::format("{}: cannot open the TM file for reading", path));
-        std::fclose(f);
-    }
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-        throw Error(fmt::format("{}: not a valid Whirl TM file: not an HDF5 file, or a truncated one", path));
-    Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.ok()) throw Error(fmt::format("{}: not a valid Whirl TM file: HDF5 cannot open it (truncated or corrupted)", path));
+namespace {
+// The TM set in the open file `file` (read from `path`), validated; no lock taken (see readTmFile).
+TransferMatrixSet parseTmFile(hid_t file, const std::string& path) {
     const Reader r(file, path);
     if (!r.hasAttr("format") || r.str("format") != kFormat)
         r.fail(fmt::format("no attribute format = \"{}\" (the file was not written by Whirl)", kFormat));
@@ -534,6 +491,96 @@ TransferMatrixSet readTmFile(const std::string& path) {
         r.fail(e.what() + path.size() + 2);  // strip the "PATH: " prefix of validate's message
     }
     return tm;
+}
+
+// Every member of a TM set once, in one order: the result of a read crosses from the child process packed
+// (hdf5_lock.hpp). A member added to TransferMatrixSet must be added here; the size check below says so.
+template <class T, class F>
+void eachMember(T& t, F&& f) {
+    for (auto* v : {&t.V, &t.freq, &t.trim_pitch_075, &t.trim_thrust, &t.trim_torque, &t.trim_power, &t.trim_converged,
+                    &t.trim_blade_max_real, &t.trim_blade_freq, &t.quality_linearity, &t.quality_end_residual,
+                    &t.quality_mirror_error, &t.quality_low_frequency_error, &t.quality_periodic_remainder,
+                    &t.quality_linear_deviation})
+        f(*v);
+    f(t.H);
+    for (auto* v : {&t.frame, &t.units, &t.dof_order, &t.load_order, &t.load_sign, &t.rotation, &t.blade_variant, &t.trim_law,
+                    &t.pulse_shape, &t.mask, &t.inputs, &t.model_file, &t.model_text, &t.model_hash, &t.whirl_version,
+                    &t.checksum_scope})
+        f(*v);
+    for (auto* v : {&t.omega, &t.rho, &t.k_scale, &t.m_scale, &t.pulse_amplitude, &t.pulse_width, &t.pulse_samples_per_width,
+                    &t.pulse_record_widths, &t.f_max})
+        f(*v);
+    f(t.n_modes);
+    for (auto* v : {&t.mass_removed, &t.gyroscopic_included, &t.trim_checksum_verified}) f(*v);
+    f(t.operations);
+}
+#if defined(__GLIBCXX__) && defined(__LP64__)
+// 16 vectors, 16 strings, 9 doubles, an int, 3 bools and the operations list with libstdc++ on 64-bit Debian
+static_assert(sizeof(TransferMatrixSet) == 1016, "a member was added to tm::TransferMatrixSet: add it to eachMember (tm_file.cpp) too");
+#endif
+
+struct Pack {
+    detail::Packer& p;
+    void operator()(const std::vector<double>& v) { p.nums(v); }
+    void operator()(const std::vector<std::complex<double>>& v) {
+        p.u64(2 * v.size());  // read back as one list of numbers: re, im, re, im, ...
+        for (const auto& z : v) p.num(z.real()), p.num(z.imag());
+    }
+    void operator()(const std::string& v) { p.text(v); }
+    void operator()(double v) { p.num(v); }
+    void operator()(int v) { p.num(v); }
+    void operator()(bool v) { p.num(v ? 1.0 : 0.0); }
+    void operator()(const std::vector<std::string>& v) {
+        p.u64(v.size());
+        for (const auto& x : v) p.text(x);
+    }
+};
+struct Unpack {
+    detail::Unpacker& u;
+    void operator()(std::vector<double>& v) { v = u.nums(); }
+    void operator()(std::vector<std::complex<double>>& v) {
+        const std::vector<double> re_im = u.nums();
+        v.resize(re_im.size() / 2);
+        for (std::size_t k = 0; k < v.size(); ++k) v[k] = {re_im[2 * k], re_im[2 * k + 1]};
+    }
+    void operator()(std::string& v) { v = u.text(); }
+    void operator()(double& v) { v = u.num(); }
+    void operator()(int& v) { v = static_cast<int>(u.num()); }
+    void operator()(bool& v) { v = u.num() != 0.0; }
+    void operator()(std::vector<std::string>& v) {
+        v.resize(static_cast<std::size_t>(std::min<std::uint64_t>(u.u64(), 1u << 20)));
+        for (auto& x : v) x = u.text();
+    }
+};
+}  // namespace
+
+TransferMatrixSet readTmFile(const std::string& path) {
+    // libhdf5 reads the file in a child process; the set comes back packed (hdf5_lock.hpp)
+    const std::string packed = detail::readInChild(
+        [&] {
+            const QuietHdf5 quiet;
+            const std::string bytes = detail::readHdf5Bytes(path, "Whirl TM file");
+            Hid file(detail::openImage(bytes, path), H5Fclose);
+            if (!file.ok()) throw Error(fmt::format("{}: not a valid Whirl TM file: HDF5 cannot open it (truncated or corrupted)", path));
+            TransferMatrixSet t = parseTmFile(file, path);
+            detail::Packer p;
+            eachMember(t, Pack{p});
+            return p.bytes();
+        },
+        path);
+    TransferMatrixSet t;
+    detail::Unpacker u(packed, path);
+    eachMember(t, Unpack{u});
+    if (!u.done()) throw Error(fmt::format("{}: the read of the TM file came back inconsistent", path));
+    return t;
+}
+
+bool isTmFile(const std::string& path) {
+    try {
+        return h5::readStringAttribute(path, "format") == kFormat;
+    } catch (const Error&) {
+        return false;
+    }
 }
 
 }  // namespace whirl::tm

@@ -7,6 +7,8 @@
 #include "whirl/flutter/aero.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
+#include "whirl/numbers.hpp"
 #include "whirl/tm_file.hpp"
 #include "whirl/tm_ops.hpp"
 
@@ -277,7 +279,7 @@ const Schema& flutterSettingsSchema() {
         s.real("rho", "kg/m^3", "Air density (airframe aerodynamics and Houbolt-Reed propellers); default 1.255 kg/m^3: the thesis' sea-level value (§3.1.3), not ISA's 1.225").def(1.255).positive();
         s.real("v_min", "m/s", "First airspeed").def(0.0).nonNegative();
         s.real("v_max", "m/s", "Last airspeed").def(200.0).positive();
-        s.integer("n_speeds", "Number of equally spaced airspeeds").def(121.0).atLeast(2).atMost(100000);
+        s.integer("n_speeds", "Number of equally spaced airspeeds").def(121.0).atLeast(2).atMost(static_cast<double>(limits::kMaxSpeeds));
         s.choice("method", {"g", "pk"}, "Solver: g-method (Chen 2000) or p-k (Hassig 1971)").def("g");
         return s;
     }();
@@ -354,10 +356,9 @@ MatXd readMatrixFile(const Record& r, const std::string& key) {
         std::vector<double> row;
         std::string tok;
         while (ss >> tok) {
-            char* end = nullptr;
-            const double v = std::strtod(tok.c_str(), &end);
-            if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
-                throw InputError(file, ln, "", "expected a finite number", "'" + tok + "'");
+            double v = 0;
+            if (!parseReal(tok, v))  // the whole token (a NUL byte inside is not its end), decimal, finite
+                throw InputError(file, ln, "", "expected a finite decimal number", "'" + tok + "'");
             row.push_back(v);
         }
         if (row.empty()) continue;

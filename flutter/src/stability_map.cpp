@@ -4,6 +4,8 @@
 
 #include "whirl/parallel.hpp"
 #include "whirl/error.hpp"
+#include "whirl/limits.hpp"
+#include "whirl/numbers.hpp"
 
 #include <fmt/format.h>
 
@@ -46,17 +48,21 @@ std::vector<MapAxis> parseMapGrid(const std::string& grid, const ModalModel& mod
                             model.size()));
         }
         const std::string range = item.substr(eq + 1);
+        const auto c1 = range.find(':'), c2 = c1 == std::string::npos ? c1 : range.find(':', c1 + 1);
         double lo = 0, hi = 0;
-        int n = 0;
-        char c1 = 0, c2 = 0, extra = 0;
-        if (std::sscanf(range.c_str(), "%lf%c%lf%c%d%c", &lo, &c1, &hi, &c2, &n, &extra) != 5 || c1 != ':' || c2 != ':')
-            bad("expected a:b:n");
+        long long n = 0;
+        if (c2 == std::string::npos || !parseReal(range.substr(0, c1), lo) || !parseReal(range.substr(c1 + 1, c2 - c1 - 1), hi) ||
+            !parseInteger(range.substr(c2 + 1), n))
+            bad("expected a:b:n (decimal numbers, n an integer)");
         if (n < 2 || !(hi > lo) || !(lo > 0.0)) bad("need 0 < a < b and n >= 2");
-        for (int i = 0; i < n; ++i) a.values.push_back(lo + (hi - lo) * i / (n - 1));
+        limits::checkCount(static_cast<double>(n), limits::kMaxMapAxisPoints, "points along one axis", origin, 0, "--grid");
+        for (long long i = 0; i < n; ++i) a.values.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
         axes.push_back(a);
     }
     if (axes.size() != 2) throw InputError(origin, 0, "--grid", "expected exactly two parameters", std::to_string(axes.size()));
     if (axes[0].mode == axes[1].mode) throw InputError(origin, 0, "--grid", "the two parameters must set different modes");
+    limits::checkCount(static_cast<double>(axes[0].values.size()) * static_cast<double>(axes[1].values.size()), limits::kMaxMapPoints,
+                       "grid points", origin, 0, "--grid");
     return axes;
 }
 

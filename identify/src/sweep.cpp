@@ -104,12 +104,17 @@ bool SweepPlan::reusable(std::size_t k) const {
 void SweepPlan::compute(std::size_t k) const {
     if (specs_.empty()) throw Error("sweep: internal: a merged plan cannot compute points");
     const Point& p = points_[k];
-    ConfigSpec one = specs_[p.c];
-    one.set.threads = 1;  // parallel over the points
-    const PointTM pt = identifyConfigPoint(one, p.iv);
-    tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
-    t.inputs = p.key;
-    tm::writeTmFile(path(k), t);
+    try {
+        ConfigSpec one = specs_[p.c];
+        one.set.threads = 1;  // parallel over the points
+        const PointTM pt = identifyConfigPoint(one, p.iv);
+        tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
+        t.inputs = p.key;
+        tm::writeTmFile(path(k), t);
+    } catch (...) {
+        // which point failed, the original exception kept (its exit code: an input error stays one)
+        rethrowWithContext(std::current_exception(), "sweep: " + what(k));
+    }
 }
 
 std::string SweepPlan::what(std::size_t k) const { return fmt::format("{} V = {:.2f} m/s", cases_[points_[k].c].name, points_[k].v); }

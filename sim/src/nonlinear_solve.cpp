@@ -1,5 +1,6 @@
 // SUNDIALS KINSOL wrapper (SUNDIALS 6: every object needs a SUNContext).
 #include <cmath>
+#include <exception>
 #include <limits>
 
 #include <fmt/format.h>
@@ -17,7 +18,7 @@ namespace {
 struct UserData {
     const std::function<void(const std::vector<double>&, std::vector<double>&)>* f;
     std::vector<double> x, r;
-    bool failed = false;
+    std::exception_ptr error;  // what the residual function threw (passed on after KINSOL returns)
 };
 int residual(N_Vector u, N_Vector fval, void* data) {
     auto* d = static_cast<UserData*>(data);
@@ -26,8 +27,8 @@ int residual(N_Vector u, N_Vector fval, void* data) {
     try {
         (*d->f)(d->x, d->r);
     } catch (...) {
-        d->failed = true;
-        return -1;
+        d->error = std::current_exception();
+        return -1;  // unrecoverable: KINSOL stops
     }
     for (int i = 0; i < n; ++i) {
         if (!std::isfinite(d->r[i])) return 1;  // recoverable: KINSOL's line search backs off
@@ -53,7 +54,7 @@ NonlinearResult solveNonlinear(const std::function<void(const std::vector<double
     SUNMatrix J = SUNDenseMatrix(n, n, ctx);
     SUNLinearSolver LS = SUNLinSol_Dense(u, J, ctx);
     void* mem = KINCreate(ctx);
-    UserData data{&f, std::vector<double>(n), std::vector<double>(n)};
+    UserData data{&f, std::vector<double>(n), std::vector<double>(n), nullptr};
     KINInit(mem, residual, u);
     KINSetUserData(mem, &data);
     KINSetLinearSolver(mem, LS, J);
@@ -75,7 +76,7 @@ NonlinearResult solveNonlinear(const std::function<void(const std::vector<double
     N_VDestroy(u);
     N_VDestroy(scale);
     SUNContext_Free(&ctx);
-    if (data.failed) throw Error(fmt::format("{}: the residual function failed", what));
+    if (data.error) rethrowWithContext(data.error, fmt::format("{}: the residual function failed", what));
     // the residual at the returned point, whatever the flag (KIN_STEP_LT_STPTOL = 2 means the step stalled, not
     // that F is small)
     std::vector<double> r(n);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -883,7 +884,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
     std::vector<std::vector<int>> groups(ng);
     for (int k = 0; k < nb; ++k) groups[k % ng].push_back(k);
     std::vector<std::vector<HubLoadSample>> per(ng, std::vector<HubLoadSample>(ns));
-    std::vector<std::string> errors(ng);
+    std::vector<std::exception_ptr> errors(ng);  // each group's exception, passed on as it was thrown
     SimulationStats acc_stats;
     std::mutex stats_mutex;
     auto runGroup = [&](int g) {
@@ -1055,8 +1056,8 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
                 }
             }
             addStats();
-        } catch (const std::exception& e) {
-            errors[g] = e.what();
+        } catch (...) {
+            errors[g] = std::current_exception();
         }
     };
     if (ng == 1) {
@@ -1067,7 +1068,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
         for (auto& t : threads) t.join();
     }
     for (const auto& e : errors)
-        if (!e.empty()) throw Error("simulate: " + e);
+        if (e) rethrowWithContext(e, "simulate");
     if (stats) *stats = acc_stats;
     std::vector<HubLoadSample> out(ns);
     for (int i = 0; i < ns; ++i) {

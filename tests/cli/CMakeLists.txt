@@ -49,3 +49,12 @@ gtest_discover_tests(test_distributed TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PR
 add_test(NAME cli.slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slurm_array PROPERTIES LABELS cli TIMEOUT 400 RUN_SERIAL TRUE)
+
+# Outputs and failures (issues 11, 11d, 13, 14, 15): a full disk (a small tmpfs, mounted when run as root; and
+# RLIMIT_FSIZE), `--out DIR/`, outputs that never replace inputs or a user's files, refused amounts of work,
+# exit codes and messages of bad input.
+add_executable(test_cli_outputs test_outputs.cpp)
+target_link_libraries(test_cli_outputs PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_outputs PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_outputs whirl)
+gtest_discover_tests(test_cli_outputs TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)

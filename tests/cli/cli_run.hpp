@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +25,8 @@ extern char** environ;
 namespace whirl::clitest {
 namespace fs = std::filesystem;
 
-inline const std::string kWhirl = WHIRL_EXE;
+// WHIRL_TEST_EXE in the environment: another whirl binary (e.g. a build of older code, to see a test fail there)
+inline const std::string kWhirl = std::getenv("WHIRL_TEST_EXE") ? std::getenv("WHIRL_TEST_EXE") : WHIRL_EXE;
 inline const std::string kSource = WHIRL_SOURCE_DIR;
 
 inline std::string readFile(const fs::path& p) {

@@ -5,8 +5,12 @@
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 #include "whirl/tm_file.hpp"
+#include "hdf5_lock.hpp"  // common/src: the child-process check of HDF5 reads
 
 #include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
 
 #include <cmath>
 #include <cstring>
@@ -181,4 +185,64 @@ TEST(TmFile, WriterValidatesAndLeavesNothingBehind) {
     const std::string nodir = tmpPath("no/such/dir/x.h5");
     expectRejected([&] { tm::writeTmFile(nodir, sample()); }, nodir, "cannot create");
     EXPECT_FALSE(fs::exists(nodir));
+}
+
+// Damaged files cannot take the reading process down (issue 16): libhdf5 reads every file in a child process
+// (common/src/hdf5_lock.hpp) and the result comes back packed. A crash there (here a SIGSEGV raised by the read,
+// as libhdf5 overflows a buffer in H5Aexists on a corrupted attribute message) is a whirl::Error naming the file;
+// the read's own errors come back with their message, its result byte for byte; nothing it does to its memory
+// reaches this process.
+TEST(TmFile, ACrashWhileReadingEndsOnlyTheReadingProcess) {
+    EXPECT_EQ(detail::readInChild([] { return std::string("packed\0result", 13); }, "ok.h5"), std::string("packed\0result", 13));
+    expectRejected([] { detail::readInChild([]() -> std::string { std::raise(SIGSEGV); return {}; }, "damaged.h5"); }, "damaged.h5",
+                   "a damaged file: reading it crashed the HDF5 library (Segmentation fault)");
+    expectRejected([] { detail::readInChild([]() -> std::string { std::abort(); }, "damaged.h5"); }, "damaged.h5", "(Aborted)");
+    expectRejected([] { detail::readInChild([]() -> std::string { throw Error("bad.h5: dataset 'V' is missing"); }, "bad.h5"); },
+                   "bad.h5", "dataset 'V' is missing");
+    int touched = 0;
+    detail::readInChild([&] { touched = 1; return std::string(); }, "ok.h5");
+    EXPECT_EQ(touched, 0);
+    // a large result (a dataset of 1e6 numbers) comes through the pipe whole
+    const h5::Dataset big{"big", {1000, 1000}, std::vector<double>(1000000, 0.25)};
+    const std::string f = tmpPath("big.h5");
+    h5::writeFile(f, {big}, {});
+    const h5::Dataset back = h5::readDataset(f, "big");
+    EXPECT_EQ(back.dims, big.dims);
+    EXPECT_EQ(back.data, big.data);
+}
+
+// The inputs that crashed libhdf5 in fuzz_tm_file's mutation runs (tests/fuzz/corpus/fuzz_tm_file/crash-*) are
+// rejected as damaged files; every stored input of the corpus gives a whirl::Error or a valid set, never a crash.
+TEST(TmFile, StoredFuzzInputsAreRejectedWithoutACrash) {
+    const fs::path corpus = fs::path(WHIRL_SOURCE_DIR) / "tests/fuzz/corpus/fuzz_tm_file";
+    int crashers = 0;
+    for (const auto& e : fs::directory_iterator(corpus)) {
+        const std::string f = e.path().string();
+        const bool crasher = e.path().filename().string().rfind("crash-", 0) == 0;
+        crashers += crasher ? 1 : 0;
+        try {
+            (void)tm::readTmFile(f);
+            EXPECT_FALSE(crasher) << f << " reads as a TM file";
+        } catch (const Error& err) {
+            EXPECT_EQ(std::string(err.what()).rfind(f + ": ", 0), 0u) << err.what();
+        }
+        for (const char* ds : {"V", "freq", "trim/thrust"}) {
+            try {
+                (void)h5::readDataset(f, ds);
+            } catch (const Error&) {
+            }
+        }
+    }
+    EXPECT_GT(crashers, 0) << "no stored crash input in " << corpus;
+}
+
+TEST(TmFile, IsTmFileKnowsWhirlsTmFiles) {
+    const std::string p = tmpPath("is_tm.h5"), other = tmpPath("other.h5"), text = tmpPath("text.h5");
+    tm::writeTmFile(p, sample());
+    h5::writeFile(other, {{"V", {1}, {1.0}}}, {{"format", "something-else"}});
+    std::ofstream(text) << "not HDF5\n";
+    EXPECT_TRUE(tm::isTmFile(p));
+    EXPECT_FALSE(tm::isTmFile(other));
+    EXPECT_FALSE(tm::isTmFile(text));
+    EXPECT_FALSE(tm::isTmFile(tmpPath("missing.h5")));
 }

@@ -11,7 +11,9 @@
 
 namespace whirl {
 // Runs f(j) for j in [0, n) on up to `threads` threads (0: all cores). Each j is computed by the same
-// code whatever the thread, so results do not depend on the thread count. Rethrows the first exception.
+// code whatever the thread, so results do not depend on the thread count. Rethrows the exception of the lowest
+// j that failed, as it was thrown (std::exception_ptr: its class, and so the exit code, kept), the same whatever
+// the thread count; no new j starts after a failure.
 // min_items: below it the loop runs serially (a thread start costs more than a few small Newton solves).
 template <class F>
 void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 1) {
@@ -24,6 +26,7 @@ void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 1) {
     }
     std::atomic<std::size_t> next{0};
     std::exception_ptr err;
+    std::size_t err_j = n;
     std::mutex errMutex;
     auto work = [&] {
         for (;;) {
@@ -33,7 +36,10 @@ void parallelFor(std::size_t n, int threads, F f, std::size_t min_items = 1) {
                 f(j);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(errMutex);
-                if (!err) err = std::current_exception();
+                if (j < err_j) {
+                    err = std::current_exception();
+                    err_j = j;
+                }
                 next = n;
                 return;
             }

@@ -123,6 +123,12 @@ void writeTmFile(const std::string& path, const TransferMatrixSet& tm);
 // Read and validate; throws whirl::Error "PATH: ..." for a missing, non-HDF5, truncated, foreign
 // (no format = whirl-tm), newer-format, inconsistent, out-of-range (validateAttributes) or corrupted
 // (H_checksum, checksum) file.
+// A damaged file cannot crash the reading process: the file is read from one image of its bytes, first in a
+// child process (common/src/hdf5_lock.hpp).
 TransferMatrixSet readTmFile(const std::string& path);
+
+// Whether `path` is an HDF5 file with the attribute format = "whirl-tm" (a TM file Whirl wrote; outputs may
+// replace it, io.hpp checkOutputFile). False for any other or unreadable file.
+bool isTmFile(const std::string& path);
 
 }  // namespace whirl::tm
