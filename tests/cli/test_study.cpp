@@ -349,6 +349,7 @@ TEST(Run, QuickStudyEndToEnd) {
     ASSERT_EQ(runWhirl({"tm", "export", (out / "tm/tm_k1_nomass.h5").string(), "--csv", (tmp.path() / "b").string()}, tmp.path()).code, 0);
     std::size_t files = 0;
     for (const auto& e : fs::directory_iterator(tmp.path() / "a")) {
+        if (e.path().extension() != ".csv") continue;  // the folder's marker .whirl-output
         const auto A = readExport(e.path()), B = readExport(tmp.path() / "b" / e.path().filename());
         ASSERT_EQ(A.size(), B.size());
         for (std::size_t k = 1; k < A.size(); ++k) {
