@@ -326,22 +326,6 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
 
 PropellerFileResolver propellerFileResolver() { return resolver(); }
 
-CLI::Option* addForceOption(CLI::App* c, bool& force) {
-    return c->add_flag("--force", force,
-                       "Replace an existing output file or folder that Whirl did not write (never an input of the run)");
-}
-
-OutputRules modelFileRules(const ModalModelFile& m, bool force) {
-    OutputRules r;
-    r.force = force;
-    r.inputs.push_back(m.file);
-    for (const auto& p : m.propellers)
-        if (!p.source.empty()) r.inputs.push_back(p.source);
-    r.inputs.insert(r.inputs.end(), m.structure_sources.begin(), m.structure_sources.end());
-    if (m.dlm && !m.dlm->input.cache_path.empty()) r.inputs.push_back(m.dlm->input.cache_path);
-    return r;
-}
-
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
                             const std::string& outdir, bool force) {
     const ModalModelFile m = loadModalModelFile(file, resolver());

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "whirl/conventions.hpp"
+#include "whirl/dlm/model_input.hpp"
 #include "mpi.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
@@ -47,6 +48,22 @@ std::vector<double> parseRange(const std::string& s, const std::string& opt) {
     std::vector<double> v;
     for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
     return v;
+}
+
+CLI::Option* addForceOption(CLI::App* c, bool& force) {
+    return c->add_flag("--force", force,
+                       "Replace an existing output file or folder that Whirl did not write (never an input of the run)");
+}
+
+OutputRules modelFileRules(const flutter::ModalModelFile& m, bool force) {
+    OutputRules r;
+    r.force = force;
+    r.inputs.push_back(m.file);
+    for (const auto& p : m.propellers)
+        if (!p.source.empty()) r.inputs.push_back(p.source);
+    r.inputs.insert(r.inputs.end(), m.structure_sources.begin(), m.structure_sources.end());
+    if (m.dlm && !m.dlm->input.cache_path.empty()) r.inputs.push_back(m.dlm->input.cache_path);
+    return r;
 }
 
 std::vector<double> parseSpeeds(const SpeedOptions& o, double v_dive, double tip_speed, bool increasing) {
