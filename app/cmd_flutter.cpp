@@ -8,12 +8,14 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "mpi.hpp"
 #include "nastran_export.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
@@ -33,10 +35,12 @@ namespace fs = std::filesystem;
 // Houbolt-Reed parameters of a propeller file: N, R, Omega, rotation, lift slope, the blade's chord on
 // 41 equally spaced stations from the root to the tip radius (linear between the file's stations), and
 // the polar inertia of the modelled rotating parts (blades + hub + extra_polar_inertia) for the
-// gyroscopic term. rho and the lift-deficiency option are set by the caller.
+// gyroscopic term, and its operating.rho (which a caller may replace by a density it is given explicitly).
+// The lift-deficiency option is set by the caller.
 HouboltReedParams hrParamsFromPropellerFile(const std::string& path) {
     const sim::PropellerDefinition p = sim::loadPropeller(path);
     HouboltReedParams h;
+    h.rho = p.operating.rho;
     h.n_blades = p.n_blades;
     h.radius = p.tipRadius();
     h.omega_rot = p.omega;
@@ -129,21 +133,26 @@ void exportHrNastran(const std::string& file, const HouboltReedPropeller& hr, co
     src.file = file;
     src.file_hash = hashText(bytes.str());
     src.producer = "whirl hr --nastran";
-    src.notes.push_back(fmt::format("{}; rho = {:g} kg/m^3; Theodorsen lift lag {} (Houbolt-Reed strip theory).", hr.describe(),
+    src.notes.push_back(fmt::format("{}; rho = {} kg/m^3; Theodorsen lift lag {} (Houbolt-Reed strip theory).", hr.describe(),
                                     hr.params().rho, toString(lag)));
     writeNastranExport(t, o, src, true);
 }
 
-void runHr(const std::string& file, const std::vector<double>& speeds, double rho, LiftLag lag, bool json,
+// rho: the --rho option when given, otherwise the propeller file's operating.rho (one default: the file's)
+void runHr(const std::string& file, const std::vector<double>& speeds, std::optional<double> rho_opt, LiftLag lag, bool json,
            const NastranExportOptions& nx) {
     if (!nx.dir.empty()) checkNastranExportOptions(nx);
     if (speeds.empty()) throw InputError("command line", 0, "--v", "give at least one airspeed");
     limits::checkCount(static_cast<double>(speeds.size()), limits::kMaxSpeeds, "airspeeds", "command line", 0, "--v");
     for (double v : speeds)
         if (!(v > 0.0)) throw InputError("command line", 0, "--v", "airspeeds must be > 0 m/s", fmt::format("{:g}", v));
-    if (!(rho > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{:g}", rho));
+    if (rho_opt && !(*rho_opt > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{}", *rho_opt));
     HouboltReedParams p = hrParamsFromPropellerFile(file);
-    p.rho = rho;
+    const double file_rho = p.rho;
+    if (rho_opt) p.rho = *rho_opt;
+    const double rho = p.rho;
+    if (!(rho > 0.0))  // a propeller file for vacuum runs (operating.rho: 0) has no Houbolt-Reed loads
+        throw InputError(file, 0, "operating.rho", "Houbolt-Reed matrices need an air density > 0 (give --rho)", fmt::format("{}", rho));
     p.lift_lag = lag;
     const HouboltReedPropeller hr(p);
     ordered_json out;
@@ -157,6 +166,8 @@ void runHr(const std::string& file, const std::vector<double>& speeds, double rh
     out["omega_rad_s"] = p.omega_rot;
     out["rotation"] = toString(p.sense);
     out["rho_kg_m3"] = rho;
+    out["rho_source"] = rho_opt ? fmt::format("--rho (the propeller file's operating.rho is {} kg/m^3)", file_rho)
+                                : std::string("the propeller file's operating.rho");
     out["lift_slope_per_rad"] = p.lift_slope;
     out["lift_lag"] = toString(lag);
     out["polar_inertia_kg_m2"] = p.polar_inertia;
@@ -164,7 +175,8 @@ void runHr(const std::string& file, const std::vector<double>& speeds, double rh
     out["G"] = mat6(hr.gyroscopic());
     out["H"] = "H(omega) = K + i omega (D + G), loads by the propeller on the hub node";
     ordered_json arr = ordered_json::array();
-    std::string text = fmt::format("{}\n{}\nframe P, DOF order [x, y, z, phi, theta, psi], SI\n", file, hr.describe());
+    std::string text = fmt::format("{}\n{}\nrho = {} kg/m^3 ({})\nframe P, DOF order [x, y, z, phi, theta, psi], SI\n", file,
+                                   hr.describe(), rho, out["rho_source"].get<std::string>());
     for (double V : speeds) {
         const HrDerivatives d = hr.derivatives(V);
         const double J = kPi * V / (p.omega_rot * p.radius);
@@ -234,6 +246,7 @@ ordered_json inputsJson(const ModalModelFile& m, const std::string& method, doub
                                                                     {"status", m.dlm->cache_status}}}}
                                         : ordered_json(nullptr)},
             {"propellers", props},
+            {"model_warnings", m.warnings},  // inputs implausible for the declared units (logged when read)
             {"conventions", conventionsJson()}};
 }
 
@@ -271,6 +284,7 @@ std::string pointText(const std::string& name, const FlutterPoint& fp) {
     else
         s = fmt::format("{}: V_{} = {:.4f} m/s, f = {:.4f} Hz ({}){}", name, fp.divergence ? "D" : "F", fp.V, fp.f_hz,
                         pointKind(fp), fp.converged ? "" : " [not converged: interpolated]");
+    if (fp.extrapolated) s += " [extrapolated TM data: not a clean point]";
     return s;
 }
 
@@ -283,6 +297,7 @@ FlutterPoint fpOf(const ordered_json& fp) {
     p.below_range = fp["below_range"].get<bool>();
     p.divergence = fp["divergence"].get<bool>();
     p.converged = fp["converged"].get<bool>();
+    p.extrapolated = fp["extrapolated"].get<bool>();
     return p;
 }
 std::string pointName(const ordered_json& fp) {
@@ -307,7 +322,7 @@ void requireFinite(const nlohmann::ordered_json& j, const std::string& input, co
 
 namespace {
 void runFlutter(const std::string& file, const std::string& method_s, const std::string& vrange, const std::string& outdir,
-                bool json, bool force) {
+                bool json, bool accept, bool force) {
     const ordered_json out =
         analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir, force);
     if (json) printJson(out);
@@ -320,11 +335,27 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
             std::cout << fmt::format("NOT CONVERGED: {} warning(s), see warning_messages in flutter.json\n",
                                      out["warnings"].get<int>());
     }
+    exitOnUntrustedCriticalSpeed(out, file, accept);
 }
 
 }  // namespace
 
 PropellerFileResolver propellerFileResolver() { return resolver(); }
+
+void exitOnUntrustedCriticalSpeed(const ordered_json& out, const std::string& file, bool accept) {
+    const ordered_json& cv = out["convergence"];
+    if (cv["critical_ok"].get<bool>()) return;
+    const std::size_t n = cv["issues"].size();
+    const std::string first = n ? cv["issues"][0].get<std::string>() : std::string();
+    if (accept || cv["accepted"].get<bool>()) {
+        spdlog::warn("{}: the critical speed is not trustworthy ({} issue(s), first: {}); accepted", file, n, first);
+        return;
+    }
+    spdlog::error("{}: the critical speed is not trustworthy ({} issue(s), first: {}); the outputs are written and marked; exit "
+                  "code 3 (accept with flutter.accept_unconverged: true or --accept-unconverged; README \"Convergence\")",
+                  file, n, first);
+    throw QuietExit{3};
+}
 
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
                             const std::string& outdir, bool force) {
@@ -353,13 +384,14 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         std::string csv = header + fmt::format("# {} (branch {}): V-g-f table; g is empty for a non-oscillatory root "
                                                "(f = 0: judged by sigma){}\n",
                                                modeName(m, j), j + 1, has_k ? "" : "; k is empty without airframe aerodynamics");
-        csv += "V,g,f,sigma,omega,k,oscillatory,converged\nm/s,-,Hz,1/s,rad/s,-,-,-\n";
+        csv += "V,g,f,sigma,omega,k,oscillatory,converged,extrapolated\nm/s,-,Hz,1/s,rad/s,-,-,-,-\n";
         std::vector<double> V, g, f, sg, om, k;
-        std::vector<int> osc, conv;
+        std::vector<int> osc, conv, extr;
         ordered_json gj = ordered_json::array(), kj = ordered_json::array();
         for (const auto& p : b.points) {
-            csv += fmt::format("{},{},{},{},{},{},{},{}\n", num(p.V), p.oscillatory ? num(p.g) : "", num(p.f_hz), num(p.sigma),
-                               num(p.omega), has_k ? num(p.k) : "", p.oscillatory ? 1 : 0, p.converged ? 1 : 0);
+            csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", num(p.V), p.oscillatory ? num(p.g) : "", num(p.f_hz), num(p.sigma),
+                               num(p.omega), has_k ? num(p.k) : "", p.oscillatory ? 1 : 0, p.converged ? 1 : 0,
+                               p.extrapolated ? 1 : 0);
             V.push_back(p.V);
             g.push_back(p.g);
             f.push_back(p.f_hz);
@@ -368,6 +400,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
             k.push_back(p.k);
             osc.push_back(p.oscillatory ? 1 : 0);
             conv.push_back(p.converged ? 1 : 0);
+            extr.push_back(p.extrapolated ? 1 : 0);
             gj.push_back(p.oscillatory ? ordered_json(p.g) : ordered_json(nullptr));
             if (has_k) kj.push_back(p.k);
         }
@@ -380,8 +413,9 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
             ds.push_back({grp + nm, {vec->size()}, *vec});
         ds.push_back({grp + "oscillatory", {osc.size()}, std::vector<double>(osc.begin(), osc.end())});
         ds.push_back({grp + "converged", {conv.size()}, std::vector<double>(conv.begin(), conv.end())});
+        ds.push_back({grp + "extrapolated", {extr.size()}, std::vector<double>(extr.begin(), extr.end())});
         ordered_json mj = {{"mode", j + 1}, {"name", modeName(m, j)}, {"v_m_s", V}, {"g", gj}, {"f_hz", f}, {"sigma_1_s", sg},
-                           {"oscillatory", osc}, {"converged", conv}};
+                           {"oscillatory", osc}, {"converged", conv}, {"extrapolated", extr}};
         if (has_k) mj["k"] = kj;
         modes.push_back(mj);
     }
@@ -396,7 +430,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         fps.push_back({{"mode", fp.mode + 1}, {"name", modeName(m, fp.mode)}, {"whirl", fp.divergence ? std::string() : whirlText(hw)},
                        {"v_m_s", fp.V}, {"f_hz", fp.f_hz}, {"omega_rad_s", fp.omega}, {"onset", fp.onset}, {"kind", pointKind(fp)},
                        {"below_range", fp.below_range}, {"divergence", fp.divergence}, {"converged", fp.converged},
-                       {"whirl_per_propeller", wj}});
+                       {"extrapolated", fp.extrapolated}, {"clean", fp.clean()}, {"whirl_per_propeller", wj}});
         ordered_json sj = ordered_json::array();  // modal coordinates of the model's modes, in its order
         for (Eigen::Index i = 0; i < fp.shape.size(); ++i) sj.push_back({fp.shape(i).real(), fp.shape(i).imag()});
         fps.back()["shape"] = sj;
@@ -419,6 +453,21 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
         }
     out["converged"] = r.converged() && inputs_converged;
     out["inputs_converged"] = inputs_converged;
+    {
+        ConvergenceVerdict cv = assessConvergence(r);
+        for (const auto& p : m.propellers)
+            for (const auto& w : p.input_warnings) cv.issues.push_back(w);
+        cv.critical_ok = cv.issues.empty();
+        out["convergence"] = {
+            {"policy", "the critical speed (lowest onset) is trustworthy when every root and flutter point up to it converged, the onset "
+                       "was located on the propellers' own data (not extrapolated) and the inputs raised no warning; otherwise the "
+                       "exit code is 3 unless accepted (flutter.accept_unconverged or --accept-unconverged); README \"Convergence\""},
+            {"critical_ok", cv.critical_ok},
+            {"v_critical_m_s", std::isfinite(cv.v_critical) ? ordered_json(cv.v_critical) : ordered_json(nullptr)},
+            {"issues", cv.issues},
+            {"beyond_critical", cv.beyond_critical},
+            {"accepted", m.accept_unconverged}};
+    }
     out["warnings"] = msgs.size();
     out["warning_messages"] = msgs;
     requireFinite(out, file);
@@ -595,12 +644,12 @@ void registerFlutterCommands(CLI::App& app) {
                                            "(frame P, SI; H = K + i omega (D + G)).");
         auto file = std::make_shared<std::string>();
         auto v = std::make_shared<std::vector<double>>();
-        auto rho = std::make_shared<double>(1.255);  // the thesis sea-level value (§3.1.3)
+        auto rho = std::make_shared<double>(0.0);
         auto lag = std::make_shared<std::string>(toString(HouboltReedParams{}.lift_lag));
         auto json = std::make_shared<bool>(false);
         c->add_option("FILE", *file, "Propeller model file (YAML)")->required()->check(CLI::ExistingFile);
         c->add_option("--v", *v, "Airspeeds (m/s), comma separated")->required()->delimiter(',');
-        c->add_option("--rho", *rho, "Air density (kg/m^3); default: the thesis' sea-level value 1.255, not ISA's 1.225")->capture_default_str();
+        auto* rho_opt = c->add_option("--rho", *rho, "Air density (kg/m^3); default: operating.rho of the propeller file");
         c->add_option("--lag", *lag,
                       "Theodorsen lift deficiency at the blade's 1/rev reduced frequency: at_075R (one C(k) at 0.75 R, the "
                       "classical Houbolt-Reed derivatives of the thesis), per_strip (each strip at its own k) or none "
@@ -614,7 +663,7 @@ void registerFlutterCommands(CLI::App& app) {
             if (nx->dir.empty())
                 for (const char* opt : {"--units", "--turn-xy", "--axes", "--grid", "--refc"})
                     if (c->count(opt)) throw InputError("command line", 0, opt, "is an option of the DMIG export: give --nastran DIR too");
-            runHr(*file, *v, *rho, liftLagFromString(*lag), *json, *nx);
+            runHr(*file, *v, rho_opt->count() ? std::optional<double>(*rho) : std::nullopt, liftLagFromString(*lag), *json, *nx);
         });
     }
     {
@@ -630,9 +679,13 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_option("--v-range", *vr, "A:B:N: N airspeeds from A to B m/s; default: the file's flutter section");
         c->add_option("--out", *out, "Output directory")->required();
         c->add_flag("--json", *json, "JSON summary on stdout");
+        auto accept = std::make_shared<bool>(false);
+        c->add_flag("--accept-unconverged", *accept,
+                    "Exit 0 although the critical speed is not trustworthy (unconverged roots or points up to it, an extrapolated "
+                    "onset); without it such a run exits 3 after writing its marked outputs (README \"Convergence\")");
         auto force = std::make_shared<bool>(false);
         addForceOption(c, *force);
-        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *force); });
+        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *accept, *force); });
     }
     {
         auto* c = app.add_subcommand("macx", "MACX between the modes of two modal models at one airspeed (e.g. HR vs TM propeller)");

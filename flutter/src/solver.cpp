@@ -56,10 +56,12 @@ public:
         Mat6c H0, H1;
         for (std::size_t p = 0; p < m.propellers.size(); ++p) {
             const MatXd phi = m.propellers[p].phi, phiT = phi.transpose();
-            if (m.propellers[p].model->affine(V, H0, H1)) {
-                addProjection(phiT, phi, H0, 1.0, A0_);
-                addProjection(phiT, phi, H1, 1.0, A1_);
-            } else {
+            // each propeller term split into its exactly affine part (gyroscopic, steady-load, quasi-steady
+            // Houbolt-Reed terms) and its general rest (an identified TM): a sum of both keeps the affine terms exact
+            const bool general = m.propellers[p].model->split(V, H0, H1);
+            addProjection(phiT, phi, H0, 1.0, A0_);
+            addProjection(phiT, phi, H1, 1.0, A1_);
+            if (general) {
                 general_.push_back(p);
                 phi_.push_back(phi);
                 phiT_.push_back(phiT);
@@ -76,7 +78,7 @@ public:
     MatXc Ageneral(double omega) const {
         MatXc out = MatXc::Zero(n_, n_);
         for (std::size_t i = 0; i < general_.size(); ++i)
-            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->H(V_, omega), 1.0, out);
+            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->generalH(V_, omega), 1.0, out);
         if (m_.aero && qinf_ > 0.0) out += qinf_ * m_.aero->Q(omega * m_.aero->ref_length / V_);
         if (omega > 0.0)
             for (int j = 0; j < n_; ++j) out(j, j) -= cdouble(0.0, hyst_(j));
@@ -92,7 +94,7 @@ public:
     MatXc dAgeneral(double omega) const {
         MatXc out = MatXc::Zero(n_, n_);
         for (std::size_t i = 0; i < general_.size(); ++i)
-            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->dHdomega(V_, omega), 1.0, out);
+            addProjection(phiT_[i], phi_[i], m_.propellers[general_[i]].model->generalDHdomega(V_, omega), 1.0, out);
         if (m_.aero && qinf_ > 0.0) {
             const double b = m_.aero->ref_length, k = omega * b / V_;
             MatXc dQ;
@@ -110,8 +112,27 @@ public:
     // Frozen-omega quadratic problem: p-k: C1 = D, C0 = K - A; g: C1 = D - A', C0 = K - A + i omega A',
     // A' = dA/ds = -i dA/domega, i.e. C1 = D + i dA/domega, C0 = K - A + omega dA/domega. For the affine
     // part (A = A0 + i omega A1) the g-method terms are exactly C1 = D - A1, C0 = K - A0.
+    // Whether the frozen problem depends on omega at all (terms that are not affine in omega)
+    bool omegaDependent() const {
+        return !general_.empty() || (m_.aero && qinf_ > 0.0) || (hyst_.size() && hyst_.cwiseAbs().maxCoeff() > 0.0);
+    }
+    // d/domega of C1 and C0 of the frozen problem (for Newton on omega = Im s): p-k dC0 = -dA/domega, dC1 = 0;
+    // g-method dC1 = i d2A, dC0 = omega d2A with d2A = d^2 A / domega^2 (central difference of dA/domega). The
+    // hysteretic term is constant for omega > 0.
+    void omegaDerivative(double omega, MatXc& dC1, MatXc& dC0) const {
+        if (method_ == Method::PK) {
+            dC0 = -dAgeneral(omega);
+            dC1 = MatXc::Zero(n_, n_);
+            return;
+        }
+        const double h = 1e-4 * std::max(omega, 1.0);
+        const MatXc d2 = omega >= h ? MatXc((dAgeneral(omega + h) - dAgeneral(omega - h)) / (2.0 * h))
+                                    : MatXc((dAgeneral(omega + h) - dAgeneral(omega)) / h);
+        dC1 = cdouble(0.0, 1.0) * d2;
+        dC0 = omega * d2;
+    }
     void quadratic(double omega, MatXc& C1, MatXc& C0) const {
-        const bool general = !general_.empty() || (m_.aero && qinf_ > 0.0) || hyst_.cwiseAbs().maxCoeff() > 0.0;
+        const bool general = omegaDependent();
         if (method_ == Method::GMethod) {
             C1 = Dc_ - A1_;
             C0 = Kc_ - A0_;
@@ -144,6 +165,33 @@ public:
         if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed at V = {} m/s", V_));
         s = es.eigenvalues();
         q = es.eigenvectors().topRows(n_);
+    }
+    // Whether a propeller term is evaluated outside its data at omega (an allowed extrapolation of a TM beyond
+    // its speed or frequency table).
+    bool extrapolated(double omega) const {
+        for (const auto& p : m_.propellers)
+            if (p.model->extrapolated(V_, omega)) return true;
+        return false;
+    }
+    // Real part of the static (s = 0) matrix of the flutter equation, T(0) = K - A(V, 0), the same for both
+    // methods (at s = 0 the g-method's expansion and p-k's freezing coincide; the hysteretic term is 0 at
+    // omega = 0). A general term whose data start above omega = 0 (a TM or Q(k) table without its 0 entry) is
+    // taken at its lowest tabulated frequency, and `held` is set.
+    MatXd staticStiffness(bool& held) const {
+        MatXd out = m_.K - A0_.real();
+        for (std::size_t i = 0; i < general_.size(); ++i) {
+            const PropellerModel& pm = *m_.propellers[general_[i]].model;
+            const double w = pm.lowestOmega();
+            held = held || w > 0.0 || pm.extrapolated(V_, w);
+            MatXc g = MatXc::Zero(n_, n_);
+            addProjection(phiT_[i], phi_[i], pm.generalH(V_, w), 1.0, g);
+            out -= g.real();
+        }
+        if (m_.aero && qinf_ > 0.0) {
+            held = held || m_.aero->k_min > 0.0;
+            out -= qinf_ * m_.aero->Q(m_.aero->k_min).real();
+        }
+        return out;
     }
     double reducedFrequency(double omega) const {
         return (m_.aero && V_ > 0.0) ? omega * m_.aero->ref_length / V_ : kNaN;
@@ -203,6 +251,25 @@ Root refine(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int maxit, doub
     MatXc C1, C0, J(n + 1, n + 1);
     VecXc rhs(n + 1), d;
     Eigen::PartialPivLU<MatXc> lu;
+    // with terms that are not affine in omega the frozen problem depends on omega = Im s, which is not analytic in
+    // s: Newton then works on the real and imaginary parts (2n + 2 real unknowns) so that it converges
+    // quadratically also for heavily damped roots (|sigma| >> omega), where the fixed point on omega alone creeps
+    const bool real = sys.omegaDependent();
+    MatXd JR = real ? MatXd(2 * n + 2, 2 * n + 2) : MatXd();
+    Eigen::PartialPivLU<MatXd> luR;
+    auto solve = [&](const VecXc& b) -> VecXc {
+        if (!real) return lu.solve(b);
+        VecXd br(2 * n + 2);
+        br.head(n) = b.head(n).real();
+        br.segment(n, n) = b.head(n).imag();
+        br(2 * n) = b(n).real();
+        br(2 * n + 1) = b(n).imag();
+        const VecXd x = luR.solve(br);
+        VecXc out(n + 1);
+        out.head(n) = x.head(n).cast<cdouble>() + cdouble(0.0, 1.0) * x.segment(n, n).cast<cdouble>();
+        out(n) = cdouble(x(2 * n), x(2 * n + 1));
+        return out;
+    };
     bool factored = false;
     double lastStep = 0.0;
     auto stepSize = [&](const VecXc& dd) {
@@ -233,18 +300,43 @@ Root refine(const SpeedSystem& sys, cdouble s0, const VecXc& q0, int maxit, doub
         }
         bool chordOk = false;
         if (factored) {
-            d = lu.solve(rhs);
+            d = solve(rhs);
             chordOk = d.allFinite() && stepSize(d) < kChordRatio * lastStep;
         }
         if (!chordOk) {
             const VecXc dTq = (2.0 * r.s) * (sys.M() * r.q) + C1 * r.q;
-            J.topLeftCorner(n, n) = T;
-            J.topRightCorner(n, 1) = dTq;
-            J.bottomLeftCorner(1, n) = v.adjoint();
-            J(n, n) = 0.0;
-            lu.compute(J);
+            if (!real) {
+                J.topLeftCorner(n, n) = T;
+                J.topRightCorner(n, 1) = dTq;
+                J.bottomLeftCorner(1, n) = v.adjoint();
+                J(n, n) = 0.0;
+                lu.compute(J);
+            } else {
+                // T depends on omega = Im s through the frozen terms: Newton in real unknowns (Re q, Im q, sigma,
+                // omega), with dR/dsigma = T' q and dR/domega = i T' q + (dC0 + s dC1) q (0 where omega is clipped)
+                VecXc dTw = cdouble(0.0, 1.0) * dTq;
+                if (r.s.imag() > 0.0) {
+                    MatXc dC1, dC0;
+                    sys.omegaDerivative(omega, dC1, dC0);
+                    dTw += dC0 * r.q + r.s * (dC1 * r.q);
+                }
+                JR.setZero();
+                JR.block(0, 0, n, n) = T.real();
+                JR.block(0, n, n, n) = -T.imag();
+                JR.block(n, 0, n, n) = T.imag();
+                JR.block(n, n, n, n) = T.real();
+                JR.block(0, 2 * n, n, 1) = dTq.real();
+                JR.block(n, 2 * n, n, 1) = dTq.imag();
+                JR.block(0, 2 * n + 1, n, 1) = dTw.real();
+                JR.block(n, 2 * n + 1, n, 1) = dTw.imag();
+                JR.block(2 * n, 0, 1, n) = v.real().transpose();
+                JR.block(2 * n, n, 1, n) = v.imag().transpose();
+                JR.block(2 * n + 1, 0, 1, n) = -v.imag().transpose();
+                JR.block(2 * n + 1, n, 1, n) = v.real().transpose();
+                luR.compute(JR);
+            }
             factored = true;
-            d = lu.solve(rhs);
+            d = solve(rhs);
         }
         if (!d.allFinite()) break;
         lastStep = stepSize(d);
@@ -318,6 +410,7 @@ RootPoint toPoint(const SpeedSystem& sys, const Root& r, double osc_tol) {
     p.k = sys.reducedFrequency(std::max(p.omega, 0.0));
     p.shape = r.q;
     p.converged = r.converged;
+    p.extrapolated = sys.extrapolated(std::max(r.s.imag(), 0.0));
     p.iterations = r.iterations;
     return p;
 }
@@ -332,6 +425,58 @@ double trackScore(cdouble sPred, const VecXc& qPrev, cdouble s, const VecXc& q) 
     const double scale = std::max(std::abs(sPred), 1e-3);
     return mac(qPrev, q) - std::min(1.0, std::abs(s - sPred) / scale);
 }
+
+// The real eigenvalues of the static stiffness T(0) at one speed: the sign of det T(0) as the product of the signs
+// of those outside the zero band (complex pairs have a positive product), the number of negative ones, the real
+// eigenvalue of smallest |lambda| (signed: its sign change is the direction of a divergence crossing) and its
+// null vector. Divergence is a static phenomenon: the mass matrix takes no part.
+struct StaticInertia {
+    int sign = 1;
+    int n_neg = 0;
+    double min_abs = std::numeric_limits<double>::infinity();
+    double nearest = 0.0;  // the real eigenvalue of smallest |lambda|
+    VecXc null;
+    bool held = false;
+};
+
+class StaticStiffness {
+public:
+    explicit StaticStiffness(const ModalModel& m) : m_(m) {
+        // eigenvalues within 1e-9 of the structure's largest stiffness eigenvalue are zero (rigid-body modes
+        // without aerodynamic stiffness): they count for neither sign
+        const Eigen::SelfAdjointEigenSolver<MatXd> es(0.5 * (m.K + m.K.transpose()), Eigen::EigenvaluesOnly);
+        band_ = 1e-9 * (es.eigenvalues().size() ? es.eigenvalues().cwiseAbs().maxCoeff() : 0.0);
+    }
+    StaticInertia at(double V) const {
+        StaticInertia r;
+        const SpeedSystem sys(m_, V, Method::GMethod);
+        const MatXd S = sys.staticStiffness(r.held);
+        if (!S.allFinite()) throw Error(fmt::format("flutter: the static stiffness at V = {:.6g} m/s is not finite", V));
+        const Eigen::EigenSolver<MatXd> es(S, true);
+        if (es.info() != Eigen::Success) throw Error(fmt::format("flutter: eigenvalue solver failed on the static stiffness at V = {} m/s", V));
+        for (Eigen::Index i = 0; i < S.rows(); ++i) {
+            const cdouble lam = es.eigenvalues()(i);
+            if (lam.imag() != 0.0) continue;  // a complex pair (EigenSolver returns real eigenvalues with Im exactly 0)
+            const double a = std::abs(lam.real());
+            if (a < r.min_abs) {
+                r.min_abs = a;
+                r.nearest = lam.real();
+                r.null = es.eigenvectors().col(i);
+            }
+            if (a <= band_) continue;
+            if (lam.real() < 0.0) {
+                r.sign = -r.sign;
+                ++r.n_neg;
+            }
+        }
+        if (!std::isfinite(r.min_abs)) r.min_abs = 0.0;  // no real eigenvalue at all (n even, all complex)
+        return r;
+    }
+
+private:
+    const ModalModel& m_;
+    double band_ = 0.0;
+};
 
 class Tracker {
 public:
@@ -441,7 +586,8 @@ private:
     // A mode that has become non-oscillatory has two real roots; the tracker must hold the unstable one.
     // The real roots of either method are the real eigenvalues of the frozen problem at omega = 0: any such
     // root with sigma above the neutral band that no branch holds replaces the stable real root of the branch
-    // whose shape it matches best (MAC >= 0.5), so no divergence is missed.
+    // whose shape it matches best (MAC >= 0.5). (The divergence points themselves come from the static
+    // stiffness, findDivergencePoints, which does not depend on the tracking.)
     void takeUnstableRealRoots(const SpeedSystem& sys, std::vector<Root>& roots) const {
         const std::size_t n = roots.size();
         std::vector<std::size_t> real;
@@ -521,6 +667,35 @@ int unstable(const RootPoint& p, const SolverOptions& opt, double omega_ref) {
 }
 }  // namespace
 
+ConvergenceVerdict assessConvergence(const FlutterResult& r) {
+    ConvergenceVerdict v;
+    const FlutterPoint* crit = nullptr;
+    for (const auto& f : r.flutter_points)
+        if (f.onset && (!crit || f.V < crit->V)) crit = &f;
+    if (crit) v.v_critical = crit->V;
+    const double vc = crit ? crit->V : std::numeric_limits<double>::infinity();
+    if (crit && !crit->converged)
+        v.issues.push_back(fmt::format("the lowest onset (mode {}, V = {:.6g} m/s) was not located: interpolated between speeds",
+                                       crit->mode + 1, crit->V));
+    if (crit && crit->extrapolated)
+        v.issues.push_back(fmt::format("the lowest onset (mode {}, V = {:.6g} m/s, f = {:.4g} Hz) rests on a TM extrapolated beyond "
+                                       "its speed or frequency table",
+                                       crit->mode + 1, crit->V, crit->f_hz));
+    for (const auto& f : r.flutter_points) {
+        if (&f == crit || f.converged) continue;
+        if (f.V <= vc) v.issues.push_back(fmt::format("flutter point of mode {} near V = {:.6g} m/s not located", f.mode + 1, f.V));
+        else ++v.beyond_critical;
+    }
+    for (const auto& b : r.modes)
+        for (const auto& p : b.points) {
+            if (p.converged) continue;
+            if (p.V <= vc) v.issues.push_back(fmt::format("mode {} at V = {:.6g} m/s: root not converged", b.index + 1, p.V));
+            else ++v.beyond_critical;
+        }
+    v.critical_ok = v.issues.empty();
+    return v;
+}
+
 bool FlutterResult::converged() const {
     for (const auto& b : modes)
         for (const auto& p : b.points)
@@ -574,6 +749,118 @@ std::vector<FlutterPoint> findFlutterPoints(const FlutterResult& r, const Solver
     return pts;
 }
 
+namespace {
+// The branch of a divergence whose unstable side is speed index iu and stable side is (the other bracketing
+// speed): the branch holding a non-oscillatory unstable root at iu (several: the best MAC with the null vector v),
+// else the branch whose root passes nearest to s = 0 at the bracketing speeds (the root that goes through zero; the
+// tracker may hold its stable real partner). MAC alone would compare modal coordinates of different units.
+int divergenceBranch(const FlutterResult& r, std::size_t iu, std::size_t is, const VecXc& v) {
+    int best = -1;
+    double bm = -1.0;
+    for (const auto& b : r.modes) {
+        const RootPoint& p = b.points[iu];
+        if (p.oscillatory || !(p.sigma > 0.0)) continue;
+        const double m = mac(p.shape, v);
+        if (m > bm) bm = m, best = b.index;
+    }
+    if (best >= 0) return best;
+    double dmin = std::numeric_limits<double>::infinity();
+    for (const auto& b : r.modes) {
+        const double d = std::min(std::abs(cdouble(b.points[iu].sigma, b.points[iu].omega)),
+                                  std::abs(cdouble(b.points[is].sigma, b.points[is].omega)));
+        if (d < dmin) dmin = d, best = b.index;
+    }
+    return std::max(best, 0);
+}
+}  // namespace
+
+namespace {
+std::vector<FlutterPoint> divergencePoints(const StaticStiffness& st, const std::vector<StaticInertia>& in, const FlutterResult& r,
+                                           const SolverOptions& opt) {
+    std::vector<FlutterPoint> pts;
+    const std::vector<double>& V = r.speeds;
+    if (V.empty() || r.modes.empty()) return pts;
+    if (in.front().n_neg > 0) {
+        FlutterPoint fp;
+        fp.V = V.front();
+        fp.onset = true;
+        fp.below_range = true;
+        fp.divergence = true;
+        fp.extrapolated = in.front().held;
+        fp.mode = divergenceBranch(r, 0, 0, in.front().null);
+        fp.shape = normalised(in.front().null);
+        pts.push_back(fp);
+    }
+    for (std::size_t i = 0; i + 1 < V.size(); ++i) {
+        if (in[i].sign == in[i + 1].sign) continue;
+        const double Va = V[i], Vb = V[i + 1];
+        auto fun = [&](double v) {
+            const StaticInertia s = st.at(v);
+            return s.sign * s.min_abs;
+        };
+        RootOptions ro;
+        ro.x_tol_rel = opt.crossing_tolerance;
+        ro.max_iterations = 100;
+        const RootResult rr = findRoot(fun, Va, Vb, in[i].sign * in[i].min_abs, in[i + 1].sign * in[i + 1].min_abs, ro);
+        FlutterPoint fp;
+        fp.divergence = true;
+        // onset: the eigenvalue through zero goes from positive to negative (a stiffness lost); when the nearest
+        // eigenvalues of the two ends are not one crossing pair, the count of negative ones decides
+        fp.onset = in[i].nearest > 0.0 && in[i + 1].nearest < 0.0   ? true
+                   : in[i].nearest < 0.0 && in[i + 1].nearest > 0.0 ? false
+                                                                      : in[i + 1].n_neg > in[i].n_neg;
+        fp.interval = static_cast<int>(i);
+        fp.converged = rr.converged;
+        fp.V = rr.converged ? rr.x : 0.5 * (Va + Vb);
+        const StaticInertia at = st.at(fp.V);
+        fp.extrapolated = at.held;
+        fp.shape = normalised(at.null);
+        fp.mode = fp.onset ? divergenceBranch(r, i + 1, i, at.null) : divergenceBranch(r, i, i + 1, at.null);
+        pts.push_back(fp);
+    }
+    return pts;
+}
+}  // namespace
+
+std::vector<FlutterPoint> findDivergencePoints(const ModalModel& model, const FlutterResult& r, const SolverOptions& opt) {
+    const StaticStiffness st(model);
+    std::vector<StaticInertia> in;
+    in.reserve(r.speeds.size());
+    for (double v : r.speeds) in.push_back(st.at(v));
+    return divergencePoints(st, in, r, opt);
+}
+
+namespace {
+// The static divergence points of the static stiffness replace the tracked branches' divergence crossings
+// (the tracker sees a divergence only when it holds the real unstable root; the static stiffness never misses
+// one). A branch unstable at the first speed keeps its tracked below_range point.
+template <class Warn>
+void mergeDivergence(const StaticStiffness& st, const std::vector<StaticInertia>& in, FlutterResult& res, const SolverOptions& opt,
+                     Warn&& warn) {
+    std::vector<FlutterPoint> kept;
+    bool belowDivergence = false;
+    for (const auto& fp : res.flutter_points) {
+        if (fp.divergence && !fp.below_range) continue;
+        belowDivergence = belowDivergence || (fp.divergence && fp.below_range);
+        kept.push_back(fp);
+    }
+    for (const auto& fp : divergencePoints(st, in, res, opt)) {
+        if (fp.below_range) {
+            if (belowDivergence) continue;
+            warn(fmt::format("flutter ({}): the static stiffness K - A(V, 0) has a negative eigenvalue already at the first "
+                             "speed V = {:.6g} m/s (divergence at or below it, mode {}); lower the start of the speed range",
+                             toString(opt.method), fp.V, fp.mode + 1));
+        } else if (!fp.converged) {
+            warn(fmt::format("flutter ({}): divergence near V = {:.6g} m/s (mode {}): the static stiffness's sign change was "
+                             "not located, using the middle of the bracketing speeds",
+                             toString(opt.method), fp.V, fp.mode + 1));
+        }
+        kept.push_back(fp);
+    }
+    res.flutter_points = std::move(kept);
+}
+}  // namespace
+
 FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& speeds, const SolverOptions& opt) {
     model.validate();
     if (speeds.empty()) throw Error("flutter: the speed list is empty");
@@ -609,6 +896,11 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
     res.modes.resize(n);
     for (int j = 0; j < n; ++j) res.modes[j].index = j;
 
+    // the static stiffness at every speed (divergence points)
+    const StaticStiffness statics(model);
+    std::vector<StaticInertia> inertia;
+    inertia.reserve(speeds.size());
+    for (double v : speeds) inertia.push_back(statics.at(v));
     std::vector<Root> cur = tr.start(speeds.front());
     std::vector<std::vector<Root>> states;  // per speed, for the crossing refinement
     states.reserve(speeds.size());
@@ -634,51 +926,38 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
                                        toString(opt.method), fp.mode + 1, fp.V, fp.divergence ? " (divergence, f = 0)" : ""));
             continue;
         }
-        if (!opt.refine_crossings) continue;
-        // bracket [V_i, V_i+1] of this crossing on its branch; TOMS 748 on sigma(V), each evaluation a root
-        // refined from the nearer bracketing root with the prediction interpolated in V
+        // static divergence is located on the static stiffness itself (findDivergencePoints, merged below)
+        if (fp.divergence) continue;
         const auto& pts = res.modes[fp.mode].points;
         const std::size_t i = static_cast<std::size_t>(fp.interval);
         if (fp.interval < 0 || i + 1 >= pts.size()) continue;
+        fp.extrapolated = pts[i].extrapolated || pts[i + 1].extrapolated;
+        if (!opt.refine_crossings) continue;
+        // bracket [V_i, V_i+1] of this crossing on its branch; TOMS 748 on sigma(V), each evaluation a root
+        // refined from the nearer bracketing root with the prediction interpolated in V
         const double Va = pts[i].V, Vb = pts[i + 1].V;
         const Root ra = states[i][fp.mode], rb = states[i + 1][fp.mode];
         Root last = rb;
         std::string why;
-        std::function<double(double)> fun;
-        double fa = 0.0, fb = 0.0;
-        if (fp.divergence) {
-            // a real root passes through s = 0 where det T(0) = det(K - A(V, omega = 0)) = 0 (both methods); sigma
-            // itself is 0 on the whole oscillatory side of a conservative system and cannot bracket it
-            fun = [&](double V) {
-                const SpeedSystem sys(model, V, opt.method);
-                MatXc C1, C0;
-                sys.quadratic(0.0, C1, C0);
-                return Eigen::PartialPivLU<MatXc>(C0).determinant().real();
-            };
-            fa = fun(Va);
-            fb = fun(Vb);
-        } else {
-            fun = [&](double V) {
-                const double t = (V - Va) / (Vb - Va);
-                const Root& near = t < 0.5 ? ra : rb;
-                const cdouble sp = ra.s + t * (rb.s - ra.s);
-                const Root rm = tr.single(V, near, sp);
-                if (!rm.converged || mac(rm.q, near.q) < 0.5) {
-                    why = fmt::format("the root at V = {:.6g} m/s {}", V,
-                                      rm.converged ? "jumped to another mode (MAC < 0.5)" : "did not converge");
-                    return kNaN;
-                }
-                last = rm;
-                return rm.s.real();
-            };
-            fa = pts[i].sigma;
-            fb = pts[i + 1].sigma;
-        }
+        const std::function<double(double)> fun = [&](double V) {
+            const double t = (V - Va) / (Vb - Va);
+            const Root& near = t < 0.5 ? ra : rb;
+            const cdouble sp = ra.s + t * (rb.s - ra.s);
+            const Root rm = tr.single(V, near, sp);
+            if (!rm.converged || mac(rm.q, near.q) < 0.5) {
+                why = fmt::format("the root at V = {:.6g} m/s {}", V,
+                                  rm.converged ? "jumped to another mode (MAC < 0.5)" : "did not converge");
+                return kNaN;
+            }
+            last = rm;
+            return rm.s.real();
+        };
+        const double fa = pts[i].sigma, fb = pts[i + 1].sigma;
         RootOptions ro;
         ro.x_tol_rel = opt.crossing_tolerance;
         ro.max_iterations = 60;
         RootResult rr = findRoot(fun, Va, Vb, fa, fb, ro);
-        if (!rr.bracketed && !fp.divergence) {
+        if (!rr.bracketed) {
             // no sign change of sigma although the stability changes: one end lies inside the neutral band (e.g. the
             // first speed is the flutter speed itself): the crossing is that end
             const double sa = std::abs(fa), sb = std::abs(fb);
@@ -698,13 +977,13 @@ FlutterResult solveFlutter(const ModalModel& model, const std::vector<double>& s
         }
         fp.V = rr.x;
         fp.converged = true;
-        if (!fp.divergence) {
-            const Root rm = tr.single(rr.x, last, last.s);
-            fp.omega = rm.s.imag();
-            fp.f_hz = fp.omega / (2.0 * kPi);
-            if (rm.converged) fp.shape = normalised(rm.q);
-        }
+        const Root rm = tr.single(rr.x, last, last.s);
+        fp.omega = rm.s.imag();
+        fp.f_hz = fp.omega / (2.0 * kPi);
+        if (rm.converged) fp.shape = normalised(rm.q);
+        fp.extrapolated = SpeedSystem(model, rr.x, opt.method).extrapolated(std::max(fp.omega, 0.0));
     }
+    if (opt.find_flutter_points) mergeDivergence(statics, inertia, res, opt, [&](std::string m) { tr.warnMessage(std::move(m)); });
     std::sort(res.flutter_points.begin(), res.flutter_points.end(),
               [](const FlutterPoint& x, const FlutterPoint& y) { return x.V < y.V; });
     return res;

@@ -8,6 +8,7 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
+#include "whirl/sim/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
 
 namespace whirl::identify {
@@ -22,59 +23,22 @@ LinearityCheck parseLinearityCheck(const std::string& s) {
 const char* toString(LinearityCheck l) { return l == LinearityCheck::None ? "none" : l == LinearityCheck::One ? "one" : "all"; }
 
 namespace {
-std::string describeCommon(const ConfigSpec& c) {
-    const sim::PropellerDefinition& prop = c.prop;
-    const IdentifySettings& set = c.set;
-    const sim::SimSettings& s = set.sim;
-    const PulseSettings& p = set.pulse;
-    std::string d = fmt::format("blades {}", sim::toString(s.blades));
-    if (s.blades == sim::BladeModel::Modal) d += fmt::format(" n_modes {}", s.n_modes);
-    if (s.blades == sim::BladeModel::Chain) d += fmt::format(" n_segments {}", s.n_segments);
-    if (set.method == TmMethod::Linear) {  // no pulse runs: the frequency bins of the pulse record, the linearisation
-        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; eta_unit {:.17g}, alpha_unit {:.17g}",
-                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off", s.eta_unit, s.alpha_unit);
-        d += fmt::format("; method linear: the model linearised about the steady state by central differences at {} azimuths "
-                         "per revolution, its transfer function on the FFT bins of a record of {} widths 1/f_max, f_max {:.17g} "
-                         "Hz, {} samples per width",
-                         set.linear_azimuths, p.record_widths, p.f_max, p.samples_per_width);
-    } else {
-        d += fmt::format("; k_scale {:.17g} m_scale {:.17g}; rho {:.17g} kg/m^3; unsteady_lift {}; {} accuracy {:.17g}, eta_unit {:.17g}, "
-                         "alpha_unit {:.17g}, {}",
-                         prop.blade.k_scale, prop.blade.m_scale, s.rho, s.unsteady_lift ? "on" : "off",
-                         s.step == sim::StepPolicy::Bdf ? "CVODE BDF" : "RK-Merson", identificationAccuracy(s), s.eta_unit, s.alpha_unit,
-                         s.step == sim::StepPolicy::Capped ? "largest step = sample interval, no interpolation"
-                         : s.step == sim::StepPolicy::Bdf  ? "BDF steps, exact stops at the pulse edges, samples by CVODE's interpolant"
-                                                           : "free steps, exact stops at the pulse edges, samples by cubic Hermite interpolation");
-        d += fmt::format("; pulse {} f_max {:.17g} Hz amplitude {:.17g} samples_per_width {} record_widths {}, samples at (k+1/2) dt",
-                         toString(p.shape), p.f_max, p.amplitude, p.samples_per_width, p.record_widths);
-        d += set.reference_run || s.blades == sim::BladeModel::Chain ? "; pulse runs minus a reference run without pulse"
-                                                                     : "; pulse runs minus the steady loads (no reference run)";
-        if (set.cross_check)
-            d += fmt::format("; cross-checked against the linear method ({} azimuths per revolution)", set.linear_azimuths);
-    }
-    d += fmt::format("; dofs {}", set.all_dofs ? "all six" : (set.axial ? "x,y,phi,theta + mirrored z,psi" : "y,theta + mirrored z,psi"));
-    if (c.trim.empty()) d += fmt::format("; fixed pitch_075 {:.17g} deg", c.pitch_075 * kRadToDeg);
-    else d += fmt::format("; trim {}", c.trim);
-    d += fmt::format("; propeller {} blades, rotation {}, omega {:.17g} rad/s, extra polar inertia {:.17g} kg m^2; aero "
-                     "cl_alpha {:.17g} cl_max {:.17g} cd_min {:.17g} n_strips {}",
-                     prop.n_blades, toString(prop.rotation), prop.omega, prop.extra_polar_inertia, prop.aero.cl_alpha,
-                     prop.aero.cl_max, prop.aero.cd_min, prop.aero.n_strips);
-    d += "; model text " + hashText(prop.text);
-    return d;
+// the inputs every point of the set shares, generated from the field tables (whirl/fields.hpp)
+std::string describeCommon(const ConfigSpec& c, int numerics_version) {
+    return fmt::format("whirl identification inputs, numerics version {}, TM format {}; {}", numerics_version, tm::kFormatVersion,
+                       fields::keyText(c));
 }
 }  // namespace
 
-std::string ConfigSpec::describe() const {
-    // (the linearity check is a pulse run: no input of the linear method)
-    std::string d = describeCommon(*this) + (set.method == TmMethod::Linear ? std::string("; V")
-                                                                              : fmt::format("; linearity {}; V", toString(linearity)));
+std::string ConfigSpec::describe(int numerics_version) const {
+    std::string d = describeCommon(*this, numerics_version) + fmt::format("; linearity {}; V", toString(linearity));
     for (double x : v) d += fmt::format(" {:.17g}", x);
     return d + " m/s";
 }
 
-std::string ConfigSpec::pointInputs(std::size_t iv) const {
-    if (set.method == TmMethod::Linear) return describeCommon(*this) + fmt::format("; point V {:.17g} m/s", v.at(iv));
-    return describeCommon(*this) + fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
+std::string ConfigSpec::pointInputs(std::size_t iv, int numerics_version) const {
+    return describeCommon(*this, numerics_version) +
+           fmt::format("; point V {:.17g} m/s; linearity {}", v.at(iv), linearityAt(iv) ? "on" : "off");
 }
 
 std::string ConfigSpec::inputsHash() const { return hashText(describe()); }
@@ -88,23 +52,53 @@ bool ConfigSpec::linearityAt(std::size_t iv) const {
     return iv == best;
 }
 
+namespace {
+// the attributes of the configuration's TM file (all but its data and operations)
+void setAttributes(const ConfigSpec& c, tm::TransferMatrixSet& t) {
+    const sim::PropellerDefinition& p = c.prop;
+    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
+    t.units = "SI";
+    t.rotation = toString(p.rotation);
+    t.omega = p.omega;
+    t.rho = c.set.sim.rho;
+    t.blade_variant = sim::toString(c.set.sim.blades);
+    t.k_scale = p.blade.k_scale;
+    t.m_scale = p.blade.m_scale;
+    t.n_modes = c.set.sim.blades == sim::BladeModel::Modal ? c.set.sim.n_modes : 0;
+    t.trim_law = c.trim.empty() ? fmt::format("fixed pitch {:g} deg", c.pitch_075 * kRadToDeg) : c.trim;
+    t.pulse_shape = toString(c.set.pulse.shape);
+    t.pulse_amplitude = c.set.pulse.amplitude;
+    t.pulse_width = c.set.pulse.width();
+    t.pulse_samples_per_width = c.set.pulse.samples_per_width;
+    t.pulse_record_widths = c.set.pulse.record_widths;
+    t.f_max = c.set.pulse.f_max;
+    t.mass_removed = false;
+    t.gyroscopic_included = true;
+    if (c.set.method == TmMethod::Linear) {  // no pulse is run: the pulse attributes give only the frequency bins
+        t.pulse_shape = "none (linear method)";
+        t.pulse_amplitude = 0.0;
+    }
+    t.inputs = c.describe();
+    t.model_file = c.model_file;
+    t.model_text = p.text;
+    t.model_hash = hashText(p.text);
+}
+}  // namespace
+
 PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv) {
     if (iv >= c.v.size()) throw Error("identifyConfigPoint: speed index out of range");
     const double V = c.v[iv];
     double pitch = c.pitch_075;
-    bool trim_converged = true;
     if (!c.trim.empty()) {
         sim::SimSettings s = c.set.sim;
         s.pitch_075 = 0;  // the trim's own first guess: the same for every speed (order-independent)
-        const sim::TrimPoint tp = sim::trimPropeller(c.prop, s, sim::parseTrimLaw(c.trim), c.prop.operating, V);
-        pitch = tp.pitch_075;
-        trim_converged = tp.converged;
+        // a failed trim stops the point (and the identification) with its error: never identified at a pitch that
+        // is not a trim
+        pitch = sim::trimmedPitch(sim::trimPropeller(c.prop, s, sim::parseTrimLaw(c.trim), c.prop.operating, V));
     }
     IdentifySettings set = c.set;
     set.linearity = c.linearityAt(iv);
-    PointTM p = identifyPoint(c.prop, set, V, pitch);
-    p.trim_converged = trim_converged;
-    return p;
+    return identifyPoint(c.prop, set, V, pitch);
 }
 
 tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<PointTM>& pts) {
@@ -133,44 +127,33 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         if (c.set.method == TmMethod::Linear) t.quality_periodic_remainder.push_back(pts[a].periodic_remainder);
         if (c.set.method == TmMethod::Pulse && c.set.cross_check) t.quality_linear_deviation.push_back(pts[a].linear_deviation);
     }
-    const sim::PropellerDefinition& p = c.prop;
-    t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
-    t.units = "SI";
-    t.rotation = toString(p.rotation);
-    t.omega = p.omega;
-    t.rho = c.set.sim.rho;
-    t.blade_variant = sim::toString(c.set.sim.blades);
-    t.k_scale = p.blade.k_scale;
-    t.m_scale = p.blade.m_scale;
-    t.n_modes = c.set.sim.blades == sim::BladeModel::Modal ? c.set.sim.n_modes : 0;
-    t.trim_law = c.trim.empty() ? fmt::format("fixed pitch {:g} deg", c.pitch_075 * kRadToDeg) : c.trim;
-    t.pulse_shape = toString(c.set.pulse.shape);
-    t.pulse_amplitude = c.set.pulse.amplitude;
-    t.pulse_width = c.set.pulse.width();
-    t.pulse_samples_per_width = c.set.pulse.samples_per_width;
-    t.pulse_record_widths = c.set.pulse.record_widths;
-    t.f_max = c.set.pulse.f_max;
-    t.mass_removed = false;
-    t.gyroscopic_included = true;
+    setAttributes(c, t);
     t.operations.push_back(fmt::format("identify {} {} V {:g}..{:g} m/s ({} speeds)", t.blade_variant, t.trim_law, t.V.front(),
                                        t.V.back(), t.nV()));
-    if (c.set.method == TmMethod::Linear) {  // no pulse was run: the pulse attributes give only the frequency bins
-        t.pulse_shape = "none (linear method)";
-        t.pulse_amplitude = 0.0;
+    if (c.set.method == TmMethod::Linear)
         t.operations.push_back(fmt::format("linear method: H of the model linearised about each speed's steady state, in the "
                                            "frequency domain ({} blade states; the multiblade check per speed in "
                                            "quality/periodic_remainder, round-off for an axisymmetric rotor)",
                                            pts.front().linear_states));
-    }
     if (pts.front().polar_compensation != 0.0)
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
                                            "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",
-                                           p.blade.m_scale, pts.front().polar_compensation));
-    t.inputs = c.describe();
-    t.model_file = c.model_file;
-    t.model_text = p.text;
-    t.model_hash = hashText(p.text);
+                                           c.prop.blade.m_scale, pts.front().polar_compensation));
+    for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) t.operations.push_back(std::string(tm::kInputWarning) + w);
     return t;
+}
+
+void checkConfig(const ConfigSpec& c) {
+    tm::TransferMatrixSet t;
+    setAttributes(c, t);
+    t.validateAttributes(fmt::format("configuration '{}': its TM file", c.name));
+    if (!c.trim.empty()) {
+        sim::parseTrimLaw(c.trim);
+        if (!(c.set.sim.rho > 0))
+            throw Error(fmt::format("configuration '{}': the trim '{}' needs air (density {:g} kg/m^3); a vacuum identification "
+                                    "(the propeller's mass and inertia terms) takes a fixed pitch",
+                                    c.name, c.trim, c.set.sim.rho));
+    }
 }
 
 tm::TransferMatrixSet joinSpeeds(const std::vector<tm::TransferMatrixSet>& parts, const std::string& inputs) {

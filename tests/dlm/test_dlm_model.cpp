@@ -8,7 +8,7 @@
 //    definition of the generalised forces in dlm/include/whirl/dlm/aero.hpp), an independent check of the
 //    pressure, geometry and Q outputs against each other;
 //  - the Q(k) cache: reused (bit-identical) while geometry, modes, Mach and k list are unchanged,
-//    recomputed when any of them changes; bad input exits 2 naming the file and key.
+//    recomputed when any of them changes or its data fail its checksum; bad input exits 2 naming the file and key.
 #include "../cli/cli_run.hpp"
 #include "goland_beam.hpp"
 #include "whirl/dlm/aero.hpp"
@@ -293,6 +293,23 @@ TEST(DlmModelFile, CacheReusedWhileUnchangedRecomputedOnChange) {
     // a damaged cache is recomputed, not trusted
     whirl::clitest::writeFile(e.dlm->input.cache_path, "not an HDF5 file");
     EXPECT_EQ(load(f.model).dlm->cache_status, "computed");
+    // review: a cache whose Q was altered (scaled by 1.5, key and format kept) was "reused" and moved the flutter
+    // speed; its checksum over k, Q_re, Q_im fails and Q(k) is recomputed
+    {
+        const std::string c = e.dlm->input.cache_path;
+        whirl::h5::Dataset re = whirl::h5::readDataset(c, "Q_re"), im = whirl::h5::readDataset(c, "Q_im"), k = whirl::h5::readDataset(c, "k");
+        re.name = "Q_re";
+        im.name = "Q_im";
+        k.name = "k";
+        for (double& x : re.data) x *= 1.5;
+        std::vector<std::pair<std::string, std::string>> attrs;
+        for (const char* a : {"format", "key", "checksum"}) attrs.push_back({a, whirl::h5::readStringAttribute(c, a)});
+        whirl::h5::writeFile(c, {k, re, im}, attrs);
+        const auto g = load(f.model);
+        EXPECT_EQ(g.dlm->cache_status, "recomputed (the cache's checksum does not match its data)");
+        EXPECT_EQ(maxRelDiff(g.dlm->Q, e.dlm->Q), 0.0);
+        EXPECT_EQ(load(f.model).dlm->cache_status, "reused");  // the rewritten cache passes
+    }
     // cache: none
     t = std::regex_replace(t, std::regex("  symmetry: symmetric\n"), "  symmetry: symmetric\n  cache: none\n");
     whirl::clitest::writeFile(f.model, t);
@@ -518,4 +535,60 @@ TEST(DlmModelFile, GenericTwinExportTakesDlm) {
     for (const auto& Q : m.dlm->Q) EXPECT_TRUE(Q.allFinite());
     EXPECT_LT(m.dlm->Q.front().imag().cwiseAbs().maxCoeff(), 1e-12 * m.dlm->Q.front().real().cwiseAbs().maxCoeff());
     EXPECT_GT(m.dlm->Q.front().real().cwiseAbs().maxCoeff(), 0.0);
+}
+
+// Static divergence of models/dlm-wing.yaml with its centre of gravity moved ahead of the elastic axis (no
+// flutter then): both methods report one divergence onset where det(K - q_inf Q(0)) = 0, Q(0) the steady
+// vortex-lattice forces that `whirl aero` writes (qhh.csv). The reference is this test's own bisection on that
+// 2 x 2 determinant (an independent method: the solver scans the signs of the static stiffness' eigenvalues).
+TEST(DlmModelFile, DivergenceOfTheDlmWingEqualsTheSteadyAerodynamicStiffness) {
+    TempDir tmp;
+    std::string text = readFile(fs::path(WHIRL_SOURCE_DIR) / "models" / "dlm-wing.yaml");
+    const std::string mass = "mass: [[180.0, -18.0], [-18.0, 13.05]]";
+    ASSERT_NE(text.find(mass), std::string::npos);
+    text.replace(text.find(mass), mass.size(), "mass: [[180.0, 18.0], [18.0, 13.05]]");  // CG 10 % chord ahead of the axis
+    const fs::path model = tmp.path() / "wing.yaml";
+    whirl::clitest::writeFile(model, text);
+    const auto a = runWhirl({"aero", model.string(), "--out", (tmp.path() / "aero").string()}, tmp.path());
+    ASSERT_EQ(a.code, 0) << a;
+    Eigen::Matrix2d Q0 = Eigen::Matrix2d::Zero();
+    std::istringstream csv(readFile(tmp.path() / "aero" / "qhh.csv"));
+    for (std::string line; std::getline(csv, line);) {
+        double k, re, im;
+        int i, j;
+        if (std::sscanf(line.c_str(), "%lf,%d,%d,%lf,%lf", &k, &i, &j, &re, &im) == 5 && k == 0.0) Q0(i - 1, j - 1) = re;
+    }
+    ASSERT_GT(Q0(1, 1), 0.0) << "pitch-up moment per unit pitch: elastic axis behind the aerodynamic centre";
+    Eigen::Matrix2d K;
+    K << 25920.0, 0.0, 0.0, 11745.0;
+    const double rho = 1.255;  // the file's flutter.rho (default)
+    auto det = [&](double V) { return (K - 0.5 * rho * V * V * Q0).determinant(); };
+    double lo = 10.0, hi = 150.0;
+    ASSERT_GT(det(lo), 0.0);
+    ASSERT_LT(det(hi), 0.0);
+    for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) (det(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double Vd = 0.5 * (lo + hi);
+    for (const char* method : {"g", "pk"}) {
+        const auto r = runWhirl({"flutter", model.string(), "--method", method, "--json", "--out", (tmp.path() / method).string()},
+                                tmp.path());
+        ASSERT_EQ(r.code, 0) << r;
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        int nd = 0;
+        for (const auto& fp : j["flutter_points"]) {
+            if (!fp["divergence"].get<bool>()) continue;
+            ++nd;
+            std::printf("[dlm-wing, CG ahead, %s] V_D = %.6f m/s (det(K - q Q(0)) = 0 at %.6f m/s)\n", method,
+                        fp["v_m_s"].get<double>(), Vd);
+            EXPECT_NEAR(fp["v_m_s"].get<double>(), Vd, 1e-6 * Vd) << method;
+            EXPECT_TRUE(fp["onset"].get<bool>());
+            EXPECT_TRUE(fp["clean"].get<bool>());
+            // the branch whose frequency falls towards 0 at V_D (the lower one of the coupled heave-pitch pair)
+            const int mode = fp["mode"].get<int>() - 1;
+            std::size_t i = 0;
+            while (j["speeds_m_s"][i + 1].get<double>() < Vd) ++i;
+            for (const auto& m : j["modes"])
+                EXPECT_LE(j["modes"][mode]["f_hz"][i].get<double>(), m["f_hz"][i].get<double>()) << method;
+        }
+        EXPECT_EQ(nd, 1) << method << ": " << j["flutter_points"].dump();
+    }
 }

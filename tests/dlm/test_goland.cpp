@@ -13,10 +13,12 @@
 //  - strip theory (Theodorsen sections, sea level rho = 1.225): Goland's flutter point
 //    V_F = 137.2 m/s, omega_F = 70.7 rad/s (Goland 1945; Patil et al. 2001 find 135.6 m/s, 70.2 rad/s):
 //    within 3 % (the two published strip values differ by 1.2 %; beam modes and the g-method add < 1 %);
-//  - 3-D aerodynamics: SHARPy's linear UVLM Goland case (tests/linear/goland_wing, rho = 1.02 kg/m^3) asserts
-//    V_F = 169 m/s within 1 %; DLM and UVLM are the same potential-flow model. Our lattice: 24 x 12 boxes with
-//    the symmetric image (root wall); 12 x 8 boxes give 165.8 m/s, 24 x 12 give 168.3 m/s, so 2.5 % is allowed
-//    (discretisation of both codes, their 1 %, our k table).
+//  - 3-D aerodynamics: SHARPy's linear UVLM Goland case (tests/linear/goland_wing/test_goland_flutter.py,
+//    rho = 1.02 kg/m^3, a 16 x 32 lattice) asserts flutter_ref_speed = 166 m/s "at current discretisation" within
+//    1 % (the value it has asserted since 2019; 169 m/s, quoted here before, is not that test's reference); DLM
+//    and UVLM are the same potential-flow model. Our lattice: 24 x 12 boxes with the symmetric image (root wall);
+//    12 x 8 boxes give 165.8 m/s, 24 x 12 give 168.3 m/s (+1.4 %), so 2.5 % is allowed (discretisation of both
+//    codes, their 1 %, our k table).
 // The DLM must raise the flutter speed above strip theory (3-D tip relief), as both references show.
 #include "goland_beam.hpp"
 #include "whirl/dlm/aero.hpp"
@@ -112,6 +114,32 @@ TEST(DlmGoland, FlutterDlmAgainstStripTheory) {
         strips.push_back(s);
     }
 
+    // Far above the flutter point the bending root becomes heavily damped (|sigma| several times omega): the
+    // iteration on omega = Im s must converge there too (it used to creep and stop unconverged at 240-242 m/s
+    // with the g-method), and both methods find the same flutter points.
+    {
+        whirl::flutter::ModalModel dlm = structure(bm);
+        dlm.aero = whirl::flutter::tabulatedAero(ks, Q, b, 1.225, "Goland DLM Q(k)");
+        std::vector<double> sp;
+        for (double v = 80.0; v <= 300.0; v += 2.0) sp.push_back(v);
+        std::vector<double> vf;
+        for (auto meth : {whirl::flutter::Method::GMethod, whirl::flutter::Method::PK}) {
+            whirl::flutter::SolverOptions o;
+            o.method = meth;
+            const auto r = whirl::flutter::solveFlutter(dlm, sp, o);
+            EXPECT_TRUE(r.converged()) << whirl::flutter::toString(meth) << ": "
+                                       << (r.warning_messages.empty() ? "" : r.warning_messages.front());
+            EXPECT_EQ(r.warnings, 0) << whirl::flutter::toString(meth);
+            double damped = 0.0;  // largest |sigma| / omega of an oscillatory root
+            for (const auto& br : r.modes)
+                for (const auto& p : br.points)
+                    if (p.oscillatory) damped = std::max(damped, std::abs(p.sigma) / p.omega);
+            if (meth == whirl::flutter::Method::GMethod) EXPECT_GT(damped, 5.0) << "the range reaches the heavily damped roots";
+            ASSERT_FALSE(r.flutter_points.empty());
+            vf.push_back(r.flutter_points.front().V);
+        }
+        EXPECT_NEAR(vf[0], vf[1], 1e-6 * vf[0]) << "g-method and p-k flutter points";
+    }
     for (double rho : {1.225, 1.02}) {
         whirl::flutter::ModalModel dlm = structure(bm), strip = structure(bm);
         dlm.aero = whirl::flutter::tabulatedAero(ks, Q, b, rho, "Goland DLM Q(k)");
@@ -127,7 +155,7 @@ TEST(DlmGoland, FlutterDlmAgainstStripTheory) {
             EXPECT_NEAR(vs, 137.2, 0.03 * 137.2);
             EXPECT_NEAR(ws, 70.7, 0.03 * 70.7);
         } else {
-            EXPECT_NEAR(vd, 169.0, 0.025 * 169.0);
+            EXPECT_NEAR(vd, 166.0, 0.025 * 166.0);
         }
     }
 }

@@ -7,11 +7,14 @@ add_executable(test_flutter
   test_propeller.cpp
   test_bad_input.cpp
   test_model_file.cpp
+  test_model_units.cpp
   test_stability_map.cpp
   test_solver_trust.cpp
   test_nastran_model.cpp
   test_tm_checks.cpp
-  test_steady_loads.cpp)
+  test_steady_loads.cpp
+  test_divergence.cpp
+  test_pk_terms.cpp)
 target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gtest_main)
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)

@@ -56,6 +56,56 @@ void interpolateOnset(const std::vector<double>& v, const std::vector<std::vecto
         }
 }
 
+FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tolerance) {
+    FlutterSpeedCheck c;
+    c.rel_difference = kNaN;
+    const bool ft = std::isfinite(r.vf_time), ff = std::isfinite(r.vf_frequency);
+    if (r.points.empty()) {
+        c.text = "no speeds";
+        return c;
+    }
+    const double v0 = r.points.front().v, v1 = r.points.back().v;
+    if (ft && ff) {
+        c.compared = true;
+        c.rel_difference = std::abs(r.vf_time - r.vf_frequency) / r.vf_frequency;
+        c.passed = c.rel_difference <= tolerance;
+        c.text = fmt::format("time domain {:.2f} m/s, TM {:.2f} m/s ({:.2f} %{})", r.vf_time, r.vf_frequency, 100 * c.rel_difference,
+                             c.passed ? "" : fmt::format(" > {:g} %", 100 * tolerance));
+        return c;
+    }
+    if (ft != ff) {
+        c.text = fmt::format("{} finds flutter at {:.2f} m/s, {} none in {:g}..{:g} m/s", ft ? "the time domain" : "the TM solution",
+                             ft ? r.vf_time : r.vf_frequency, ft ? "the TM solution" : "the time domain", v0, v1);
+        return c;
+    }
+    // no onset in either: nothing to compare; the two domains must then agree on the stability of every mode at
+    // every speed (the damping ratios and frequencies are compared by the rest of the acceptance)
+    double first_unstable = kNaN;
+    for (const auto& p : r.points)
+        for (const auto& m : p.modes) {
+            if (std::isnan(m.zeta_td) || std::isnan(m.zeta_fd)) {
+                c.text = fmt::format("no flutter onset in {:g}..{:g} m/s, and a whirl mode was not found at {:g} m/s: the stability "
+                                     "cannot be compared",
+                                     v0, v1, p.v);
+                return c;
+            }
+            if ((m.zeta_td <= 0) != (m.zeta_fd <= 0)) {
+                c.text = fmt::format("no flutter onset in {:g}..{:g} m/s, but the domains differ in stability at {:g} m/s (damping ratio: "
+                                     "time domain {:.4g}, TM {:.4g})",
+                                     v0, v1, p.v, m.zeta_td, m.zeta_fd);
+                return c;
+            }
+            if (m.zeta_td <= 0 && std::isnan(first_unstable)) first_unstable = p.v;
+        }
+    c.passed = true;
+    c.text = std::isnan(first_unstable)
+                 ? fmt::format("not compared: no flutter onset in {:g}..{:g} m/s, both domains stable at every speed", v0, v1)
+                 : fmt::format("not compared: no flutter onset in {:g}..{:g} m/s, both domains unstable from {:g} m/s (start the speeds "
+                               "below the flutter speed to compare it)",
+                               v0, v1, first_unstable);
+    return c;
+}
+
 FrequencyDomainResult pylonFrequencyDomain(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                            const std::vector<identify::PointTM>& tms,
                                            const std::vector<sim::PylonMassProperties>& mass, bool method_pk,
@@ -169,7 +219,7 @@ PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const 
         if (!s.trim.empty()) {
             sim::SimSettings b = s.sim;
             b.pitch_075 = 0;  // the trim's own first guess (order-independent)
-            pitch = sim::trimPropeller(prop, b, sim::parseTrimLaw(s.trim), prop.operating, V).pitch_075;
+            pitch = sim::trimmedPitch(sim::trimPropeller(prop, b, sim::parseTrimLaw(s.trim), prop.operating, V));
         }
         pt.pitch_075 = pitch;
         identify::IdentifySettings is;

@@ -103,6 +103,16 @@ struct SimSettings {
                                 // System with all blades; the results do not depend on it beyond round-off)
     Inflow inflow = Inflow::None;  // axial induced velocity (see Inflow); None = the thesis' model
     StepPolicy step = StepPolicy::Free;  // integrator stepping (see StepPolicy)
+    // every field, once (whirl/fields.hpp: the generated keys); v and pitch_075 are each point's own
+    template <class Self, class V>
+    static void fields(Self& s, V&& v) {
+        using fields::Role;
+        v("blades", s.blades, Role::Input); v("n_modes", s.n_modes, Role::Input); v("n_segments", s.n_segments, Role::Input);
+        v("v", s.v, Role::PerPoint); v("rho", s.rho, Role::Input); v("pitch_075", s.pitch_075, Role::PerPoint);
+        v("accuracy", s.accuracy, Role::Input); v("eta_unit", s.eta_unit, Role::Input);
+        v("unsteady_lift", s.unsteady_lift, Role::Input); v("alpha_unit", s.alpha_unit, Role::Input);
+        v("threads", s.threads, Role::Execution); v("inflow", s.inflow, Role::Input); v("step", s.step, Role::Input);
+    }
 };
 
 // Integrator work of one simulate() call, summed over its blade groups (threads).
@@ -197,10 +207,12 @@ public:
 
     // Equilibrium in the rotating frame, by Newton (SUNDIALS KINSOL) on the modal accelerations; with
     // Inflow::Momentum together with the strips' induced velocities (alternating fixed-point iterations).
-    SteadyState solveSteady();
+    // Solved once per object, on the first call of this or of simulate(), linearize(), calcFrozenStaticLoads()
+    // (thread-safe), and never changed afterwards: every call returns that one steady state.
+    SteadyState solveSteady() const;
     // Time history from the steady state under prescribed hub motion, loads sampled
     // every dt_out (solves the steady state on first use). Thread-safe: several simulate() calls may run
-    // concurrently on one object.
+    // concurrently on one object, with each other and with solveSteady().
     // Samples at t_first + i dt_out <= t_end (t_first = dt_out / 2 keeps samples off the pulse edges, where the
     // raised cosine's acceleration jumps: the midpoint rule then integrates the DFT exactly across them).
     // stats: if given, the integrator's work is written there.
@@ -218,7 +230,8 @@ public:
     PeriodicLinearization linearize(int n_azimuth = 8) const;
 
 private:
-    void ensureSteady() const;  // solveSteady() once, thread-safe
+    struct Steady;
+    const Steady& steady() const;  // the steady state, solved on first use (thread-safe), immutable afterwards
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
