@@ -23,6 +23,7 @@
 #include "whirl/flutter/stability_map.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
+#include "whirl/limits.hpp"
 #include "whirl/sim/blade.hpp"
 
 namespace whirl::app {
@@ -142,6 +143,7 @@ void runHr(const std::string& file, const std::vector<double>& speeds, std::opti
            const NastranExportOptions& nx) {
     if (!nx.dir.empty()) checkNastranExportOptions(nx);
     if (speeds.empty()) throw InputError("command line", 0, "--v", "give at least one airspeed");
+    limits::checkCount(static_cast<double>(speeds.size()), limits::kMaxSpeeds, "airspeeds", "command line", 0, "--v");
     for (double v : speeds)
         if (!(v > 0.0)) throw InputError("command line", 0, "--v", "airspeeds must be > 0 m/s", fmt::format("{:g}", v));
     if (rho_opt && !(*rho_opt > 0.0)) throw InputError("command line", 0, "--rho", "must be > 0 kg/m^3", fmt::format("{}", *rho_opt));
@@ -320,8 +322,9 @@ void requireFinite(const nlohmann::ordered_json& j, const std::string& input, co
 
 namespace {
 void runFlutter(const std::string& file, const std::string& method_s, const std::string& vrange, const std::string& outdir,
-                bool json, bool accept) {
-    const ordered_json out = analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir);
+                bool json, bool accept, bool force) {
+    const ordered_json out =
+        analyseFlutter(file, method_s, vrange.empty() ? std::vector<double>{} : parseRange(vrange, "--v-range"), outdir, force);
     if (json) printJson(out);
     else {
         for (const auto& fp : out["flutter_points"]) std::cout << pointText(pointName(fp), fpOf(fp)) << "\n";
@@ -355,7 +358,7 @@ void exitOnUntrustedCriticalSpeed(const ordered_json& out, const std::string& fi
 }
 
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
-                            const std::string& outdir) {
+                            const std::string& outdir, bool force) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
     const std::vector<double> speeds = speeds_in.empty() ? m.speeds : speeds_in;
     checkSpeeds(m, speeds, speeds_in.empty() ? file + " (flutter.v_min/v_max/n_speeds)" : "--v-range");
@@ -366,7 +369,7 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
     if (speeds.size() >= 50) o.progress = std::ref(prog);
     spdlog::info("{}: {} modes, {} propellers, airframe aero {}, {} speeds {:g}..{:g} m/s, {}", file, m.model.size(),
                  m.propellers.size(), m.aero_kind, speeds.size(), speeds.front(), speeds.back(), method);
-    StagedOutputDir od(outdir, "whirl flutter");  // checked before computing; swapped in at the end
+    StagedOutputDir od(outdir, "whirl flutter", "--out", modelFileRules(m, force));  // checked before computing; swapped in at the end
     const fs::path stage(od.staging());
     const FlutterResult r = solveFlutter(m.model, speeds, o);
 
@@ -491,8 +494,8 @@ ordered_json analyseFlutter(const std::string& file, const std::string& method_s
 namespace {
 // ---- whirl map ----
 void runMap(const std::string& file, double V, const std::string& grid, const std::string& method_s, const std::string& outdir,
-            bool json) {
-    const ordered_json out = analyseMap(file, V, grid, method_s, outdir);
+            bool json, bool force) {
+    const ordered_json out = analyseMap(file, V, grid, method_s, outdir, force);
     if (json) printJson(out);
     else std::cout << fmt::format("{} of {} grid points unstable at V = {:g} m/s; {} boundary points; outputs in {}\n",
                                   out["n_unstable"].get<std::size_t>(), out["critical_damping"].size() * out["x"]["values"].size(),
@@ -501,7 +504,7 @@ void runMap(const std::string& file, double V, const std::string& grid, const st
 }  // namespace
 
 ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method_s,
-                        const std::string& outdir) {
+                        const std::string& outdir, bool force) {
     const ModalModelFile m = loadModalModelFile(file, resolver());
     checkSpeeds(m, {V}, "--v");
     const std::vector<MapAxis> axes = parseMapGrid(grid, m.model, "command line");
@@ -510,7 +513,7 @@ ordered_json analyseMap(const std::string& file, double V, const std::string& gr
     const std::string method = toString(o.solver.method);
     Progress prog{fmt::format("map {} ({})", file, method)};
     o.progress = std::ref(prog);
-    StagedOutputDir od(outdir, "whirl map");  // checked before computing; swapped in at the end
+    StagedOutputDir od(outdir, "whirl map", "--out", modelFileRules(m, force));  // checked before computing; swapped in at the end
     const StabilityMap map = stabilityMap(m.model, V, axes[0], axes[1], o);
     auto unit = [](const MapAxis& a) { return a.kind == "k" ? std::string("N m/rad (modal stiffness)") : std::string("rad/s"); };
     const std::string header = csvHeader(m, method, m.rho) + fmt::format("# stability map at V = {:g} m/s\n", V);
@@ -680,7 +683,9 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_flag("--accept-unconverged", *accept,
                     "Exit 0 although the critical speed is not trustworthy (unconverged roots or points up to it, an extrapolated "
                     "onset); without it such a run exits 3 after writing its marked outputs (README \"Convergence\")");
-        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *accept); });
+        auto force = std::make_shared<bool>(false);
+        addForceOption(c, *force);
+        c->callback([=] { runFlutter(*file, *method, *vr, *out, *json, *accept, *force); });
     }
     {
         auto* c = app.add_subcommand("macx", "MACX between the modes of two modal models at one airspeed (e.g. HR vs TM propeller)");
@@ -709,7 +714,9 @@ void registerFlutterCommands(CLI::App& app) {
         c->add_option("--method", *method, "g or pk")->check(CLI::IsMember({"g", "pk"}));
         c->add_option("--out", *out, "Output directory")->required();
         c->add_flag("--json", *json, "JSON summary on stdout");
-        c->callback([=] { runMap(*file, *V, *grid, *method, *out, *json); });
+        auto force = std::make_shared<bool>(false);
+        addForceOption(c, *force);
+        c->callback([=] { runMap(*file, *V, *grid, *method, *out, *json, *force); });
     }
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "whirl/flutter/model_file.hpp"
+#include "whirl/io.hpp"
 
 namespace whirl::app {
 
@@ -40,10 +41,18 @@ std::vector<double> parseRange(const std::string& s, const std::string& opt);
 constexpr double kMaxAdvanceRatio = 10.0;
 std::vector<double> parseSpeeds(const SpeedOptions& o, double v_dive, double tip_speed, bool increasing);
 
+// --force: an output file or folder that Whirl did not write may be replaced (never an input of the run; io.hpp
+// OutputRules). One description for every command.
+CLI::Option* addForceOption(CLI::App* c, bool& force);
+// The rules of a run's outputs on a modal model file: its inputs are the file, its propellers' files (propeller or
+// TM file), its NASTRAN structure files and its Q(k) cache.
+whirl::OutputRules modelFileRules(const flutter::ModalModelFile& m, bool force);
+
 // Flutter analysis of a modal model file (`whirl flutter`): V-g-f CSV per mode, vgf.h5 and flutter.json in
 // outdir; returns the JSON. speeds empty: the file's flutter section. method "" = the file's, "g" or "pk".
+// force: outdir may be a folder Whirl did not write (modelFileRules).
 nlohmann::ordered_json analyseFlutter(const std::string& file, const std::string& method, const std::vector<double>& speeds,
-                                      const std::string& outdir);
+                                      const std::string& outdir, bool force = false);
 // The convergence policy (README "Convergence"): when the result's critical speed is not trustworthy
 // (out["convergence"]["critical_ok"] false) and neither `accept` nor the file's flutter.accept_unconverged is
 // set, logs why and throws QuietExit{3} (the outputs are already written and marked).
@@ -70,7 +79,7 @@ std::string exportAirframeStructure(const std::string& file, const std::string& 
 
 // Stability map (`whirl map`): map.csv, boundary.csv, map.json in outdir; returns the JSON.
 nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method,
-                                  const std::string& outdir);
+                                  const std::string& outdir, bool force = false);
 
 // The resolver of `propeller_file` keys in modal model files (sim::loadPropeller; cmd_flutter.cpp).
 flutter::PropellerFileResolver propellerFileResolver();

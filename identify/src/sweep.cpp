@@ -106,17 +106,17 @@ bool SweepPlan::reusable(std::size_t k) const {
 void SweepPlan::compute(std::size_t k) const {
     if (specs_.empty()) throw Error("sweep: internal: a merged plan cannot compute points");
     const Point& p = points_[k];
-    ConfigSpec one = specs_[p.c];
-    one.set.threads = 1;  // parallel over the points
-    PointTM pt;
     try {  // a point that fails (e.g. its trim) stops the sweep, naming it; the points finished so far are kept
-        pt = identifyConfigPoint(one, p.iv);
-    } catch (const Error& e) {
-        throw Error(fmt::format("sweep: point {}: {}", what(k), e.what()));
+        ConfigSpec one = specs_[p.c];
+        one.set.threads = 1;  // parallel over the points
+        const PointTM pt = identifyConfigPoint(one, p.iv);
+        tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
+        t.inputs = p.key;
+        tm::writeTmFile(path(k), t);
+    } catch (...) {
+        // the original exception kept (its exit code: an input error stays one)
+        rethrowWithContext(std::current_exception(), "sweep: point " + what(k));
     }
-    tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
-    t.inputs = p.key;
-    tm::writeTmFile(path(k), t);
 }
 
 std::string SweepPlan::what(std::size_t k) const { return fmt::format("{} V = {:.2f} m/s", cases_[points_[k].c].name, points_[k].v); }
