@@ -1,6 +1,8 @@
 // Theodorsen's function and the typical-section aerodynamic matrix.
 #include "whirl/flutter/aero.hpp"
 
+#include "cubic_spline.hpp"
+
 #include "whirl/error.hpp"
 
 #include <fmt/format.h>
@@ -67,54 +69,30 @@ AirframeAero tabulatedAero(std::vector<double> k, std::vector<MatXc> Q, double r
         if (Q[i].rows() != Q[0].rows() || Q[i].cols() != Q[0].cols() || Q[i].rows() != Q[i].cols())
             throw Error(fmt::format("{}: Q[{}] is {} x {}, expected square and equal to Q[0]", label, i, Q[i].rows(), Q[i].cols()));
     }
-    // natural cubic spline second derivatives (Thomas algorithm)
-    const std::size_t n = k.size();
-    std::vector<MatXc> y2(n, MatXc::Zero(Q[0].rows(), Q[0].cols()));
-    if (n > 2) {
-        std::vector<double> cp(n, 0.0);
-        std::vector<MatXc> dp(n, y2[0]);
-        for (std::size_t i = 1; i + 1 < n; ++i) {
-            const double hl = k[i] - k[i - 1], hr = k[i + 1] - k[i];
-            const MatXc r = 6.0 * ((Q[i + 1] - Q[i]) / hr - (Q[i] - Q[i - 1]) / hl);
-            const double den = 2.0 * (hl + hr) - (i > 1 ? hl * cp[i - 1] : 0.0);
-            cp[i] = hr / den;
-            dp[i] = (r - (i > 1 ? MatXc(hl * dp[i - 1]) : MatXc(MatXc::Zero(r.rows(), r.cols())))) / den;
-        }
-        for (std::size_t i = n - 2; i >= 1; --i) {
-            y2[i] = dp[i] - cp[i] * y2[i + 1];
-            if (i == 1) break;
-        }
-    }
+    // natural cubic spline per element, its exact derivative as dQdk
     struct Table {
-        std::vector<double> k;
-        std::vector<MatXc> Q, y2;
+        CubicSpline<MatXc> spline;
         std::string label;
-        std::size_t interval(double x) const {
+        void check(double x) const {
+            const std::vector<double>& k = spline.knots();
             const double tol = 1e-9 * std::max(1.0, k.back());
             if (x < k.front() - tol || x > k.back() + tol)
                 throw Error(fmt::format("{}: reduced frequency k = {:.6g} is outside the table [{:.6g}, {:.6g}]", label, x,
                                         k.front(), k.back()));
-            std::size_t j = 1;
-            while (j + 1 < k.size() && k[j] < x) ++j;
-            return j - 1;
         }
     };
-    auto t = std::make_shared<Table>(Table{std::move(k), std::move(Q), std::move(y2), std::move(label)});
+    auto t = std::make_shared<Table>(Table{CubicSpline<MatXc>(std::move(k), std::move(Q), SplineEnds::Natural), std::move(label)});
     AirframeAero a;
     a.ref_length = ref_length;
     a.rho = rho;
-    a.k_min = t->k.front();
+    a.k_min = t->spline.knots().front();
     a.Q = [t](double x) -> MatXc {
-        const std::size_t j = t->interval(x);
-        x = std::clamp(x, t->k.front(), t->k.back());
-        const double h = t->k[j + 1] - t->k[j], A = (t->k[j + 1] - x) / h, B = 1.0 - A;
-        return A * t->Q[j] + B * t->Q[j + 1] + ((A * A * A - A) * t->y2[j] + (B * B * B - B) * t->y2[j + 1]) * (h * h / 6.0);
+        t->check(x);
+        return t->spline.value(x);
     };
     a.dQdk = [t](double x) -> MatXc {
-        const std::size_t j = t->interval(x);
-        x = std::clamp(x, t->k.front(), t->k.back());
-        const double h = t->k[j + 1] - t->k[j], A = (t->k[j + 1] - x) / h, B = 1.0 - A;
-        return (t->Q[j + 1] - t->Q[j]) / h + (-(3 * A * A - 1) * t->y2[j] + (3 * B * B - 1) * t->y2[j + 1]) * (h / 6.0);
+        t->check(x);
+        return t->spline.derivative(x);
     };
     return a;
 }

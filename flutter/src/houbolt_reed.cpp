@@ -63,7 +63,42 @@ double chordAt(const std::vector<double>& r, const std::vector<double>& c, doubl
 }
 }  // namespace
 
-HouboltReedPropeller::HouboltReedPropeller(HouboltReedParams p) : p_(std::move(p)) {
+// ---- the Houbolt-Reed form H = K + i omega (D + Gd) ----
+HrPropellerBase::HrPropellerBase(double polar_inertia, double omega_rot, RotationSense sense)
+    : polar_inertia_(polar_inertia), omega_rot_(omega_rot), sense_(sense) {}
+
+Mat6d HrPropellerBase::stiffness(double V) const {
+    Mat6d K, D;
+    matrices(V, K, D);
+    return K;
+}
+Mat6d HrPropellerBase::damping(double V) const {
+    Mat6d K, D;
+    matrices(V, K, D);
+    return D;
+}
+Mat6d HrPropellerBase::gyroscopic() const { return GyroscopicPropeller::matrix(polar_inertia_, omega_rot_, sense_); }
+
+Mat6c HrPropellerBase::H(double V, double omega) const {
+    Mat6d K, D;
+    matrices(V, K, D);
+    return K.cast<cdouble>() + cdouble(0.0, omega) * (D + gyroscopic()).cast<cdouble>();
+}
+Mat6c HrPropellerBase::dHdomega(double V, double) const {
+    return cdouble(0.0, 1.0) * (damping(V) + gyroscopic()).cast<cdouble>();
+}
+
+bool HrPropellerBase::affine(double V, Mat6c& H0, Mat6c& H1) const {
+    Mat6d K, D;
+    matrices(V, K, D);
+    H0 = K.cast<cdouble>();
+    H1 = (D + gyroscopic()).cast<cdouble>();
+    return true;
+}
+
+// ---- Houbolt-Reed from the blade geometry (strip theory) ----
+HouboltReedPropeller::HouboltReedPropeller(HouboltReedParams p)
+    : HrPropellerBase(p.polar_inertia, p.omega_rot, p.sense), p_(std::move(p)) {
     cacheK_.setZero();
     cacheD_.setZero();
     const std::string who = "Houbolt-Reed propeller";
@@ -155,37 +190,6 @@ void HouboltReedPropeller::integrate(double V, Mat6d& K, Mat6d& D) const {
         }
 }
 
-Mat6d HouboltReedPropeller::stiffness(double V) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    return K;
-}
-Mat6d HouboltReedPropeller::damping(double V) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    return D;
-}
-Mat6d HouboltReedPropeller::gyroscopic() const {
-    return GyroscopicPropeller::matrix(p_.polar_inertia, p_.omega_rot, p_.sense);
-}
-
-Mat6c HouboltReedPropeller::H(double V, double omega) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    return K.cast<cdouble>() + cdouble(0.0, omega) * (D + gyroscopic()).cast<cdouble>();
-}
-Mat6c HouboltReedPropeller::dHdomega(double V, double) const {
-    return cdouble(0.0, 1.0) * (damping(V) + gyroscopic()).cast<cdouble>();
-}
-
-bool HouboltReedPropeller::affine(double V, Mat6c& H0, Mat6c& H1) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    H0 = K.cast<cdouble>();
-    H1 = (D + gyroscopic()).cast<cdouble>();
-    return true;
-}
-
 HrDerivatives HouboltReedPropeller::derivatives(double V) const {
     if (!(V > 0.0)) throw Error(fmt::format("Houbolt-Reed derivatives need V > 0 (got {})", V));
     Mat6d K, D;
@@ -273,7 +277,8 @@ void hrMatricesFromDerivatives(const HrDerivatives& d, double V, double rho, dou
     }
 }
 
-DerivativeHrPropeller::DerivativeHrPropeller(HrDerivativeSet set) : s_(std::move(set)) {
+DerivativeHrPropeller::DerivativeHrPropeller(HrDerivativeSet set)
+    : HrPropellerBase(set.polar_inertia, set.omega_rot, set.sense), s_(std::move(set)) {
     const std::string& who = s_.label;
     if (!(s_.radius > 0.0) || !std::isfinite(s_.radius)) throw Error(fmt::format("{}: radius must be > 0 (got {})", who, s_.radius));
     if (!(s_.omega_rot > 0.0) || !std::isfinite(s_.omega_rot))
@@ -317,33 +322,6 @@ void DerivativeHrPropeller::matrices(double V, Mat6d& K, Mat6d& D) const {
     hrMatricesFromDerivatives(derivativesAt(V), V, s_.rho, s_.radius, K, D);
     K = applyHrTransform(K, s_.transform);
     D = applyHrTransform(D, s_.transform);
-}
-Mat6d DerivativeHrPropeller::stiffness(double V) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    return K;
-}
-Mat6d DerivativeHrPropeller::damping(double V) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    return D;
-}
-bool DerivativeHrPropeller::affine(double V, Mat6c& H0, Mat6c& H1) const {
-    Mat6d K, D;
-    matrices(V, K, D);
-    H0 = K.cast<cdouble>();
-    H1 = (D + GyroscopicPropeller::matrix(s_.polar_inertia, s_.omega_rot, s_.sense)).cast<cdouble>();
-    return true;
-}
-Mat6c DerivativeHrPropeller::H(double V, double omega) const {
-    Mat6c H0, H1;
-    affine(V, H0, H1);
-    return H0 + cdouble(0.0, omega) * H1;
-}
-Mat6c DerivativeHrPropeller::dHdomega(double V, double) const {
-    Mat6c H0, H1;
-    affine(V, H0, H1);
-    return cdouble(0.0, 1.0) * H1;
 }
 std::string DerivativeHrPropeller::describe() const {
     return fmt::format("{}: R = {} m, Omega = {} rad/s, rho = {}, rotation {}, {}{}", s_.label, s_.radius, s_.omega_rot,

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cubic_spline.hpp"
+
 namespace whirl::flutter {
 
 Mat6c PropellerModel::dHdomega(double V, double omega) const {
@@ -107,58 +109,9 @@ std::string GyroscopicPropeller::describe() const {
 }
 
 // ---- tabulated TMs ----
-namespace {
-// Cubic spline second derivatives for matrix-valued data y[j] on grid x[j], "not-a-knot" ends (third
-// derivative continuous at x[1] and x[n-2]): exact for cubic polynomials, so the mass term -M omega^2 of
-// an identified TM is reproduced down to f = 0. Fewer than 4 points: natural spline (linear for 2).
-std::vector<Mat6c> splineSecondDerivatives(const std::vector<double>& x, const std::vector<Mat6c>& y) {
-    const std::size_t n = x.size();
-    std::vector<Mat6c> y2(n, Mat6c::Zero());
-    if (n < 3) return y2;
-    // rows i = 1..n-2: a_i y2_{i-1} + b_i y2_i + c_i y2_{i+1} = r_i
-    std::vector<double> a(n, 0.0), b(n, 0.0), c(n, 0.0);
-    std::vector<Mat6c> r(n, Mat6c::Zero());
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double hl = x[i] - x[i - 1], hr = x[i + 1] - x[i];
-        a[i] = hl;
-        b[i] = 2.0 * (hl + hr);
-        c[i] = hr;
-        r[i] = 6.0 * ((y[i + 1] - y[i]) / hr - (y[i] - y[i - 1]) / hl);
-    }
-    const bool notAKnot = n >= 4;
-    const double h0 = x[1] - x[0], h1 = x[2] - x[1], hm = x[n - 1] - x[n - 2], hm1 = x[n - 2] - x[n - 3];
-    if (notAKnot) {
-        // y2_0 = (1 + h0/h1) y2_1 - (h0/h1) y2_2 ;  y2_{n-1} = (1 + hm/hm1) y2_{n-2} - (hm/hm1) y2_{n-3}
-        b[1] += a[1] * (1.0 + h0 / h1);
-        c[1] -= a[1] * h0 / h1;
-        a[1] = 0.0;
-        b[n - 2] += c[n - 2] * (1.0 + hm / hm1);
-        a[n - 2] -= c[n - 2] * hm / hm1;
-        c[n - 2] = 0.0;
-    }
-    // Thomas algorithm on rows 1..n-2
-    std::vector<double> cp(n, 0.0);
-    std::vector<Mat6c> dp(n, Mat6c::Zero());
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double den = b[i] - (i > 1 ? a[i] * cp[i - 1] : 0.0);
-        cp[i] = c[i] / den;
-        dp[i] = (r[i] - (i > 1 ? Mat6c(a[i] * dp[i - 1]) : Mat6c(Mat6c::Zero()))) / den;
-    }
-    for (std::size_t i = n - 2; i >= 1; --i) {
-        y2[i] = dp[i] - (i + 2 < n ? Mat6c(cp[i] * y2[i + 1]) : Mat6c(Mat6c::Zero()));
-        if (i == 1) break;
-    }
-    if (notAKnot) {
-        y2[0] = (1.0 + h0 / h1) * y2[1] - (h0 / h1) * y2[2];
-        y2[n - 1] = (1.0 + hm / hm1) * y2[n - 2] - (hm / hm1) * y2[n - 3];
-    }
-    return y2;
-}
-}  // namespace
-
 TabulatedPropeller::TabulatedPropeller(std::vector<double> V, std::vector<double> f_hz,
                                        std::vector<std::vector<Mat6c>> H, TabulatedTmOptions opt)
-    : V_(std::move(V)), f_(std::move(f_hz)), H_(std::move(H)), opt_(std::move(opt)) {
+    : V_(std::move(V)), f_(std::move(f_hz)), opt_(std::move(opt)) {
     const std::string who = opt_.label;
     if (V_.empty()) throw Error(fmt::format("{}: the speed list is empty", who));
     if (f_.empty()) throw Error(fmt::format("{}: the frequency list is empty", who));
@@ -174,38 +127,32 @@ TabulatedPropeller::TabulatedPropeller(std::vector<double> V, std::vector<double
         if (j > 0 && !(f_[j] > f_[j - 1]))
             throw Error(fmt::format("{}: frequencies must increase strictly (f[{}] = {} after {})", who, j, f_[j], f_[j - 1]));
     }
-    if (H_.size() != V_.size())
-        throw Error(fmt::format("{}: H has {} speed entries, the speed list {}", who, H_.size(), V_.size()));
-    for (std::size_t i = 0; i < H_.size(); ++i) {
-        if (H_[i].size() != f_.size())
-            throw Error(fmt::format("{}: H[{}] has {} frequency entries, the frequency list {}", who, i, H_[i].size(),
+    if (H.size() != V_.size())
+        throw Error(fmt::format("{}: H has {} speed entries, the speed list {}", who, H.size(), V_.size()));
+    for (std::size_t i = 0; i < H.size(); ++i) {
+        if (H[i].size() != f_.size())
+            throw Error(fmt::format("{}: H[{}] has {} frequency entries, the frequency list {}", who, i, H[i].size(),
                                     f_.size()));
         for (std::size_t j = 0; j < f_.size(); ++j)
-            if (!H_[i][j].allFinite()) throw Error(fmt::format("{}: H[{}][{}] has a non-finite entry", who, i, j));
+            if (!H[i][j].allFinite()) throw Error(fmt::format("{}: H[{}][{}] has a non-finite entry", who, i, j));
     }
-    H2_.reserve(H_.size());
-    for (const auto& row : H_) H2_.push_back(splineSecondDerivatives(f_, row));
+    // per speed: a cubic spline in frequency, not-a-knot ends (exact for cubics, so the mass term -M omega^2 of an
+    // identified TM is reproduced down to f = 0)
+    spline_.reserve(H.size());
+    for (auto& row : H) spline_.push_back(std::make_shared<const CubicSpline<Mat6c>>(f_, std::move(row), SplineEnds::NotAKnot));
 }
 
 Mat6c TabulatedPropeller::atSpeedIndex(std::size_t iv, double f) const {
-    const auto& y = H_[iv];
-    const auto& y2 = H2_[iv];
-    const std::size_t n = f_.size();
+    const CubicSpline<Mat6c>& y = *spline_[iv];
     const double tol = 1e-9 * std::max(1.0, f_.back());
     if (f < f_.front() - tol || f > f_.back() + tol) {
         if (!opt_.allow_frequency_extrapolation)
             throw Error(fmt::format("{}: frequency {:.6g} Hz is outside the table [{:.6g}, {:.6g}] Hz (allow frequency "
                                     "extrapolation to hold the end values)",
                                     opt_.label, f, f_.front(), f_.back()));
-        return f < f_.front() ? y.front() : y.back();
+        return f < f_.front() ? y.values().front() : y.values().back();
     }
-    if (n == 1) return y[0];
-    f = std::clamp(f, f_.front(), f_.back());
-    std::size_t j = static_cast<std::size_t>(std::upper_bound(f_.begin(), f_.end(), f) - f_.begin());
-    j = std::clamp<std::size_t>(j, 1, n - 1) - 1;
-    const double h = f_[j + 1] - f_[j];
-    const double A = (f_[j + 1] - f) / h, B = 1.0 - A;
-    return A * y[j] + B * y[j + 1] + ((A * A * A - A) * y2[j] + (B * B * B - B) * y2[j + 1]) * (h * h / 6.0);
+    return y.value(f);
 }
 
 Mat6c TabulatedPropeller::H(double V, double omega) const {

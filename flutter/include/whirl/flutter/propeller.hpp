@@ -108,25 +108,41 @@ struct HrDerivatives {
     double I1, I2, I3;  // quasi-steady integrals (SPEC §6), for reference
 };
 
-class HouboltReedPropeller final : public PropellerModel {
+// The Houbolt-Reed form shared by both HR models: H(V, omega) = K(V) + i omega (D(V) + Gd), exactly affine in
+// omega (rational in s: K + s (D + Gd)). K and D are the aerodynamic stiffness and damping (6x6, frame P, only the
+// y, z, theta, psi block non-zero), which each model computes in matrices(); Gd is the gyroscopic matrix of the
+// polar inertia of the rotating parts (GyroscopicPropeller::matrix; zero without polar inertia).
+class HrPropellerBase : public PropellerModel {
 public:
-    explicit HouboltReedPropeller(HouboltReedParams p);  // validates; throws whirl::Error
     Mat6c H(double V, double omega) const override;
     Mat6c dHdomega(double V, double omega) const override;
-    std::string describe() const override;
-    bool affine(double V, Mat6c& H0, Mat6c& H1) const override;
-
-    // Aerodynamic stiffness and damping (6x6, only the y,z,theta,psi block is non-zero), frame P.
+    bool affine(double V, Mat6c& H0, Mat6c& H1) const override;  // H0 = K, H1 = D + Gd
+    // Aerodynamic stiffness K and damping D (6x6, only the y,z,theta,psi block is non-zero), frame P.
     Mat6d stiffness(double V) const;
     Mat6d damping(double V) const;
     // Gyroscopic damping-like matrix Gd with H_gyro = i omega Gd (zero if polar_inertia == 0).
     Mat6d gyroscopic() const;
+
+protected:
+    HrPropellerBase(double polar_inertia, double omega_rot, RotationSense sense);
+    // K(V) and D(V); throws whirl::Error for an invalid airspeed
+    virtual void matrices(double V, Mat6d& K, Mat6d& D) const = 0;
+
+private:
+    double polar_inertia_, omega_rot_;
+    RotationSense sense_;
+};
+
+class HouboltReedPropeller final : public HrPropellerBase {
+public:
+    explicit HouboltReedPropeller(HouboltReedParams p);  // validates; throws whirl::Error
+    std::string describe() const override;
     // Derivatives (needs V > 0) as they would be quoted for Eq. 2.18/2.19.
     HrDerivatives derivatives(double V) const;
     const HouboltReedParams& params() const { return p_; }
 
 private:
-    void matrices(double V, Mat6d& K, Mat6d& D) const;
+    void matrices(double V, Mat6d& K, Mat6d& D) const override;
     void integrate(double V, Mat6d& K, Mat6d& D) const;
     HouboltReedParams p_;
     // one-entry cache: the solvers evaluate H at one V for many frequencies
@@ -160,20 +176,15 @@ struct HrDerivativeSet {
     std::vector<HrDerivatives> sets;   // one (constant) or one per J
     std::string label = "Houbolt-Reed derivative set";
 };
-class DerivativeHrPropeller final : public PropellerModel {
+class DerivativeHrPropeller final : public HrPropellerBase {
 public:
     explicit DerivativeHrPropeller(HrDerivativeSet set);  // validates; throws whirl::Error
-    Mat6c H(double V, double omega) const override;
-    Mat6c dHdomega(double V, double omega) const override;
     std::string describe() const override;
-    bool affine(double V, Mat6c& H0, Mat6c& H1) const override;
-    Mat6d stiffness(double V) const;
-    Mat6d damping(double V) const;
     HrDerivatives derivativesAt(double V) const;  // the (interpolated) set used at V
     const HrDerivativeSet& set() const { return s_; }
 
 private:
-    void matrices(double V, Mat6d& K, Mat6d& D) const;
+    void matrices(double V, Mat6d& K, Mat6d& D) const override;
     HrDerivativeSet s_;
 };
 
@@ -212,6 +223,9 @@ struct TabulatedTmOptions {
     std::string label = "tabulated TM";
 };
 
+template <class Mat>
+class CubicSpline;  // flutter/src/cubic_spline.hpp
+
 class TabulatedPropeller final : public PropellerModel {
 public:
     TabulatedPropeller(std::vector<double> V, std::vector<double> f_hz, std::vector<std::vector<Mat6c>> H,
@@ -226,7 +240,7 @@ public:
 private:
     Mat6c atSpeedIndex(std::size_t iv, double f_hz) const;
     std::vector<double> V_, f_;
-    std::vector<std::vector<Mat6c>> H_, H2_;  // values and spline second derivatives
+    std::vector<std::shared_ptr<const CubicSpline<Mat6c>>> spline_;  // per speed: the cubic spline in frequency
     TabulatedTmOptions opt_;
 };
 
