@@ -9,6 +9,12 @@ add_library(whirl_flutter
   src/model.cpp
   src/assignment.cpp
   src/solver.cpp
+  src/flutter_system.cpp
+  src/refinement.cpp
+  src/tracker.cpp
+  src/flutter_points.cpp
+  src/divergence.cpp
+  src/convergence.cpp
   src/model_file.cpp
   src/nastran_structure.cpp
   src/dlm_aero.cpp
