@@ -3,7 +3,12 @@
 # Depends on whirl_common, whirl_dlm (doublet-lattice aerodynamics of `aero: kind dlm`) and whirl_nastran (NASTRAN
 # modal structures) only (never on sim/ or identify/, SPEC §2).
 add_library(whirl_flutter
+  src/propeller_model.cpp
   src/propeller.cpp
+  src/steady_loads.cpp
+  src/gyroscopic.cpp
+  src/sum_propeller.cpp
+  src/hub_transforms.cpp
   src/houbolt_reed.cpp
   src/aero.cpp
   src/model.cpp

@@ -14,8 +14,10 @@ add_executable(test_flutter
   test_tm_checks.cpp
   test_steady_loads.cpp
   test_divergence.cpp
-  test_pk_terms.cpp)
+  test_pk_terms.cpp
+  test_cubic_spline.cpp)
 target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gtest_main)
+target_include_directories(test_flutter PRIVATE ${PROJECT_SOURCE_DIR}/flutter/src)  # the private cubic_spline.hpp
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)
 

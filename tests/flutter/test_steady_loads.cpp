@@ -4,7 +4,7 @@
 // Q_i = M0 . Omega_i(q), Omega_i the partial angular velocities in the hub's axes (Kane & Levinson 1985,
 // "Dynamics: Theory and Applications", generalised active forces). Checked here against that definition
 // evaluated numerically from finite rotation matrices (independent of the closed forms in
-// flutter/src/propeller.cpp), and the model-file key against the TM file's recorded trim torque.
+// flutter/src/steady_loads.cpp), and the model-file key against the TM file's recorded trim torque.
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/propeller.hpp"
