@@ -4,7 +4,7 @@
 # modal structures) only (never on sim/ or identify/, SPEC §2).
 add_library(whirl_flutter
   src/propeller_model.cpp
-  src/propeller.cpp
+  src/tabulated_propeller.cpp
   src/steady_loads.cpp
   src/gyroscopic.cpp
   src/sum_propeller.cpp
