@@ -3,12 +3,23 @@
 # Depends on whirl_common, whirl_dlm (doublet-lattice aerodynamics of `aero: kind dlm`) and whirl_nastran (NASTRAN
 # modal structures) only (never on sim/ or identify/, SPEC §2).
 add_library(whirl_flutter
-  src/propeller.cpp
+  src/propeller_model.cpp
+  src/tabulated_propeller.cpp
+  src/steady_loads.cpp
+  src/gyroscopic.cpp
+  src/sum_propeller.cpp
+  src/hub_transforms.cpp
   src/houbolt_reed.cpp
   src/aero.cpp
   src/model.cpp
   src/assignment.cpp
   src/solver.cpp
+  src/flutter_system.cpp
+  src/refinement.cpp
+  src/tracker.cpp
+  src/flutter_points.cpp
+  src/divergence.cpp
+  src/convergence.cpp
   src/model_file.cpp
   src/nastran_structure.cpp
   src/dlm_aero.cpp
