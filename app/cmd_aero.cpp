@@ -53,7 +53,7 @@ std::vector<std::pair<std::string, std::string>> attributes(const flutter::Modal
 }
 
 void runAero(const std::string& file, const std::string& outdir, bool json, bool force) {
-    const flutter::ModalModelFile m = flutter::loadModalModelFile(file, propellerFileResolver());
+    const flutter::ModalModelFile m = flutter::loadModalModelFile(file);
     if (!m.dlm)
         throw InputError(file, 0, "aero.kind", "whirl aero needs doublet-lattice aerodynamics (aero: kind: dlm)", m.aero_kind);
     const dlm::ModelAero& a = *m.dlm;

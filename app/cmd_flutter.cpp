@@ -1,7 +1,5 @@
 // Flutter subcommands: `hr` (Houbolt-Reed derivatives and matrices of a propeller file), `flutter`
 // (V-g-f of a modal model file, flutter points), `map` (whirl stability map at one airspeed).
-// The app links sim/ and flutter/; it supplies flutter/'s model-file parser with the propeller-file
-// resolver (flutter/ itself never links sim/, SPEC §2).
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,51 +17,18 @@
 #include "nastran_export.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
+#include "whirl/flutter/hr_propeller_file.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/stability_map.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
-#include "whirl/sim/blade.hpp"
 
 namespace whirl::app {
 namespace {
 using nlohmann::ordered_json;
 using namespace whirl::flutter;
 namespace fs = std::filesystem;
-
-// Houbolt-Reed parameters of a propeller file: N, R, Omega, rotation, lift slope, the blade's chord on
-// 41 equally spaced stations from the root to the tip radius (linear between the file's stations), and
-// the polar inertia of the modelled rotating parts (blades + hub + extra_polar_inertia) for the
-// gyroscopic term, and its operating.rho (which a caller may replace by a density it is given explicitly).
-// The lift-deficiency option is set by the caller.
-HouboltReedParams hrParamsFromPropellerFile(const std::string& path) {
-    const sim::PropellerDefinition p = sim::loadPropeller(path);
-    HouboltReedParams h;
-    h.rho = p.operating.rho;
-    h.n_blades = p.n_blades;
-    h.radius = p.tipRadius();
-    h.omega_rot = p.omega;
-    h.sense = p.rotation;
-    h.lift_slope = p.aero.cl_alpha;
-    const double r0 = p.blade.rootRadius(), r1 = p.blade.tipRadius();
-    for (int i = 0; i < 41; ++i) {
-        const double r = r0 + (r1 - r0) * i / 40.0;
-        h.r.push_back(r);
-        h.chord.push_back(p.blade.chordAt(r));
-    }
-    const sim::PropellerMassProperties mp = sim::propellerMassProperties(p, p.collectiveFor(p.nominal_pitch_075));
-    h.polar_inertia = mp.inertia_P[0][0] + p.extra_polar_inertia;
-    return h;
-}
-
-PropellerFileResolver resolver() {
-    return [](const HrFromPropellerFile& req) {
-        if (!fs::exists(req.path))
-            throw InputError(req.model_file, req.line, req.key, "the propeller file does not exist", req.path);
-        return hrParamsFromPropellerFile(req.path);
-    };
-}
 
 ordered_json mat6(const Mat6d& A) {
     ordered_json j = ordered_json::array();
@@ -340,8 +305,6 @@ void runFlutter(const std::string& file, const std::string& method_s, const std:
 
 }  // namespace
 
-PropellerFileResolver propellerFileResolver() { return resolver(); }
-
 void exitOnUntrustedCriticalSpeed(const ordered_json& out, const std::string& file, bool accept) {
     const ordered_json& cv = out["convergence"];
     if (cv["critical_ok"].get<bool>()) return;
@@ -359,7 +322,7 @@ void exitOnUntrustedCriticalSpeed(const ordered_json& out, const std::string& fi
 
 ordered_json analyseFlutter(const std::string& file, const std::string& method_s, const std::vector<double>& speeds_in,
                             const std::string& outdir, bool force) {
-    const ModalModelFile m = loadModalModelFile(file, resolver());
+    const ModalModelFile m = loadModalModelFile(file);
     const std::vector<double> speeds = speeds_in.empty() ? m.speeds : speeds_in;
     checkSpeeds(m, speeds, speeds_in.empty() ? file + " (flutter.v_min/v_max/n_speeds)" : "--v-range");
     SolverOptions o;
@@ -505,7 +468,7 @@ void runMap(const std::string& file, double V, const std::string& grid, const st
 
 ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method_s,
                         const std::string& outdir, bool force) {
-    const ModalModelFile m = loadModalModelFile(file, resolver());
+    const ModalModelFile m = loadModalModelFile(file);
     checkSpeeds(m, {V}, "--v");
     const std::vector<MapAxis> axes = parseMapGrid(grid, m.model, "command line");
     MapOptions o;
@@ -569,7 +532,7 @@ ordered_json analyseMap(const std::string& file, double V, const std::string& gr
 // ---- whirl macx ----
 // MACX (Vacher et al. 2010) between the modes of two analyses at one airspeed, e.g. HR vs TM.
 ModesAt solveModesAt(const std::string& file, double V, const std::string& method_s, const std::string& opt) {
-    ModesAt m{file, loadModalModelFile(file, resolver()), {}};
+    ModesAt m{file, loadModalModelFile(file), {}};
     if (!(V > 0)) throw InputError("command line", 0, opt, "airspeed must be > 0", fmt::format("{:g}", V));
     checkSpeeds(m.model, {V}, opt);
     SolverOptions o;

@@ -22,7 +22,8 @@
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
-#include "whirl/sim/plausibility.hpp"
+#include "whirl/propeller/model_file.hpp"
+#include "whirl/propeller/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
 #include "whirl/tm_file.hpp"
 #include "whirl/tm_ops.hpp"
@@ -30,6 +31,7 @@
 namespace whirl::app {
 namespace {
 using nlohmann::ordered_json;
+using namespace whirl::propeller;
 using namespace whirl::sim;
 using namespace whirl::identify;
 

@@ -18,12 +18,16 @@
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
+#include "whirl/propeller/mass_properties.hpp"
+#include "whirl/propeller/model_file.hpp"
+#include "whirl/propeller/model_schema.hpp"
 #include "whirl/sim/beam_fe.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
 namespace whirl::app {
 namespace {
 using nlohmann::ordered_json;
+using namespace whirl::propeller;
 using namespace whirl::sim;
 
 // Collective pitch for a model file: from --pitch (blade angle at 0.75 R, deg) or the propeller's nominal

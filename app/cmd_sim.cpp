@@ -14,13 +14,15 @@
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
 #include "whirl/numbers.hpp"
-#include "whirl/sim/plausibility.hpp"
+#include "whirl/propeller/model_file.hpp"
+#include "whirl/propeller/plausibility.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 #include "whirl/sim/trim.hpp"
 
 namespace whirl::app {
 namespace {
 using nlohmann::ordered_json;
+using namespace whirl::propeller;
 using namespace whirl::sim;
 
 BladeModel parseBlades(const std::string& s) {

@@ -39,6 +39,7 @@
 #include "whirl/identify/sweep.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/schema.hpp"
 #include "whirl/tm_file.hpp"
 
@@ -275,7 +276,7 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
         return q.is_absolute() ? q.string() : (fs::path(base) / q).lexically_normal().string();
     };
     const std::string study_prop = fs::weakly_canonical(st.propeller_file).string();
-    const std::string study_rotation = whirl::toString(sim::loadPropeller(st.propeller_file).rotation);
+    const std::string study_rotation = whirl::toString(propeller::loadPropeller(st.propeller_file).rotation);
     std::vector<std::string> with_tm, own;
     for (std::size_t i = 0; i < props.size(); ++i) {
         YAML::Node a = props[i];
@@ -574,7 +575,7 @@ void runStudy(const RunOptions& o) {
         tm::writeTmFile(dir + "/tm/" + r.name + "_nomass.h5", t);
     }
     // 3. flutter
-    const sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
+    const propeller::PropellerDefinition prop = propeller::loadPropeller(st.propeller_file);
     const double rho = configs.front().set.sim.rho;
     std::vector<double> speeds;
     {

@@ -18,6 +18,7 @@
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/flutter/model_file.hpp"
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/validate/pylon_structure.hpp"
 #include "whirl/validate/pylon_validation.hpp"
 
@@ -36,10 +37,10 @@ void runValidate(const std::string& file, const std::string& out_in, const std::
         throw InputError(file, 0, "validate", "the study has no validate section (or give --v)");
     const std::string out = normalOutputPath(out_in.empty() ? "validate-" + st.name : out_in);
     claimOutputFolder(out, "whirl validate", "--out", OutputRules{{file, st.structure_file, st.propeller_file}, force});
-    const sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
+    const propeller::PropellerDefinition prop = propeller::loadPropeller(st.propeller_file);
     // the structure as `whirl run` reads it, or a refusal naming what the time-domain pylon cannot represent
     const sim::PylonDefinition pylon =
-        validate::pylonOfModalFile(flutter::loadModalModelFile(st.structure_file, propellerFileResolver()), prop.omega);
+        validate::pylonOfModalFile(flutter::loadModalModelFile(st.structure_file), prop.omega);
     validate::PylonValidationSettings s;
     s.sim.blades = st.validate_blades == "chain" ? sim::BladeModel::Chain : sim::BladeModel::Rigid;
     const identify::ConfigSpec& c0 = st.cases.front().config;

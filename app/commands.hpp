@@ -81,8 +81,6 @@ std::string exportAirframeStructure(const std::string& file, const std::string& 
 nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::string& grid, const std::string& method,
                                   const std::string& outdir, bool force = false);
 
-// The resolver of `propeller_file` keys in modal model files (sim::loadPropeller; cmd_flutter.cpp).
-flutter::PropellerFileResolver propellerFileResolver();
 
 // Each cmd_*.cpp provides one of these; main.cpp calls them all.
 void registerModelCommands(CLI::App& app);     // modes, describe, schema

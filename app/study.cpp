@@ -15,7 +15,7 @@
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/trim.hpp"
 
 namespace whirl::app {
@@ -281,7 +281,7 @@ Study loadStudy(const std::string& path) {
     st.description = r.text("description");
     st.propeller_file = resolve(path, r.text("propeller_file"));
     if (!fs::exists(st.propeller_file)) r.fail("propeller_file", "the file does not exist", st.propeller_file);
-    sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
+    propeller::PropellerDefinition prop = propeller::loadPropeller(st.propeller_file);
     if (r.has("structure_file")) {
         st.structure_file = resolve(path, r.text("structure_file"));
         if (!fs::exists(st.structure_file)) r.fail("structure_file", "the file does not exist", st.structure_file);

@@ -1,9 +1,11 @@
 // Blade FE benchmarks: assembly and modal analysis of the reference blade (25 elements).
 #include <benchmark/benchmark.h>
 
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/beam_fe.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
+using namespace whirl::propeller;
 using namespace whirl::sim;
 
 static const PropellerDefinition& reference() {

@@ -10,12 +10,12 @@
 #include <string>
 
 #include "whirl/identify/sweep.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/model_file.hpp"
 
 namespace whirl::bench {
 
-inline const sim::PropellerDefinition& reference() {
-    static const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+inline const propeller::PropellerDefinition& reference() {
+    static const propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     return p;
 }
 

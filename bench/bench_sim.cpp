@@ -18,6 +18,7 @@
 #include <map>
 #include <string>
 
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
 using namespace whirl;
@@ -25,7 +26,7 @@ using namespace whirl::sim;
 
 namespace {
 const PropellerDefinition& reference() {
-    static const PropellerDefinition p = loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    static const PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     return p;
 }
 std::map<std::string, double>& onecore() {

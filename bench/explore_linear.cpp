@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "whirl/identify/identify.hpp"
+#include "whirl/propeller/model_file.hpp"
 
 using namespace whirl;
 
@@ -18,7 +19,7 @@ double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 }  // namespace
 
 int main(int argc, char** argv) {
-    const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    const propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     const double V = 142.0, pitch = 41 * kDegToRad;
     const int modes = argc > 1 ? std::atoi(argv[1]) : 3;
     identify::IdentifySettings base;

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "whirl/identify/identify.hpp"
+#include "whirl/propeller/model_file.hpp"
 
 using namespace whirl;
 
 int main(int argc, char** argv) {
-    const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    const propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     const double V = 142.0, pitch = 41 * kDegToRad;
     std::vector<int> modes;
     for (int a = 1; a < argc; ++a) modes.push_back(std::atoi(argv[a]));

@@ -1,10 +1,12 @@
 # whirl_flutter: frequency-domain flutter solvers (g-method, p-k), propeller models (Houbolt-Reed,
 # tabulated transfer matrices, added gyroscopic matrix), Theodorsen typical-section aerodynamics.
-# Depends on whirl_common, whirl_dlm (doublet-lattice aerodynamics of `aero: kind dlm`) and whirl_nastran (NASTRAN
-# modal structures) only (never on sim/ or identify/, SPEC §2).
+# Depends on whirl_common, whirl_propeller (the Houbolt-Reed inputs of propeller files), whirl_dlm (doublet-lattice
+# aerodynamics of `aero: kind dlm`) and whirl_nastran (NASTRAN modal structures) only (never on sim/ or identify/,
+# SPEC §2).
 add_library(whirl_flutter
   src/propeller.cpp
   src/houbolt_reed.cpp
+  src/hr_propeller_file.cpp
   src/aero.cpp
   src/model.cpp
   src/assignment.cpp
@@ -15,7 +17,7 @@ add_library(whirl_flutter
   src/stability_map.cpp)
 target_include_directories(whirl_flutter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_dlm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads PRIVATE whirl_nastran)
+target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_dlm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads PRIVATE whirl_nastran whirl_propeller)
 # flutter/ never includes Simbody (SPEC §9), so Eigen's internal range checks may be switched off here
 # (NDEBUG itself stays undefined project-wide).
 target_compile_definitions(whirl_flutter PRIVATE EIGEN_NO_DEBUG)

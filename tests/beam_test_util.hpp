@@ -6,8 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/beam_fe.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
 namespace whirl::test {
 
@@ -25,12 +26,12 @@ inline std::string stationLine(double r, const UniformSection& s) {
         r, s.chord, s.twist_deg, s.extra, s.EA, s.EI_flap, s.EI_lag, s.GJ, s.GA_flap, s.GA_lag, s.mass, s.i_flap, s.i_lag);
 }
 
-inline sim::BladeDefinition uniformBlade(double r0, double L, int n_elements, const UniformSection& s,
+inline propeller::BladeDefinition uniformBlade(double r0, double L, int n_elements, const UniformSection& s,
                                          double k_scale = 1, double m_scale = 1) {
     const std::string text = fmt::format(
         "kind: blade\nname: test\nblade:\n  n_elements: {}\n  k_scale: {}\n  m_scale: {}\n  damping_ratio: 0\n  stations:\n{}{}",
         n_elements, k_scale, m_scale, stationLine(r0, s), stationLine(r0 + L, s));
-    return sim::parseModelText(text, "test.yaml").blade;
+    return propeller::parseModelText(text, "test.yaml").blade;
 }
 
 inline sim::BeamModel uniformBeam(double r0, double L, int n_elements, const UniformSection& s, double collective = 0) {

@@ -5,14 +5,14 @@
 
 #include <Eigen/Dense>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/modal_blade.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
 namespace whirl::test {
 
-inline const sim::PropellerDefinition& referencePropeller() {
-    static const sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+inline const propeller::PropellerDefinition& referencePropeller() {
+    static const propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     return p;
 }
 
@@ -32,7 +32,7 @@ struct RigidProps {
     double m = 0;
     Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
 };
-inline RigidProps rigidProps(const sim::PropellerDefinition& p, double pitch075) {
+inline RigidProps rigidProps(const propeller::PropellerDefinition& p, double pitch075) {
     const sim::ModalBladeData d = sim::buildModalBlade(p.blade, p.aero, p.collectiveFor(pitch075), p.omega, 0);
     Eigen::Matrix3d IB;
     for (int i = 0; i < 3; ++i)
@@ -53,7 +53,7 @@ inline RigidProps rigidProps(const sim::PropellerDefinition& p, double pitch075)
 // A station quantity get(station) linearly interpolated at radius r (held beyond the tip): the tests' own
 // reading of the model's stations, independent of BladeDefinition's accessors.
 template <class Get>
-double stationLinear(const whirl::sim::PropellerDefinition& p, double r, Get get) {
+double stationLinear(const whirl::propeller::PropellerDefinition& p, double r, Get get) {
     const auto& st = p.blade.stations;
     for (std::size_t i = 0; i + 1 < st.size(); ++i)
         if (r <= st[i + 1].r) return get(st[i]) + (r - st[i].r) / (st[i + 1].r - st[i].r) * (get(st[i + 1]) - get(st[i]));

@@ -22,12 +22,14 @@
 
 #include <Eigen/Dense>
 
+#include "whirl/propeller/mass_properties.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/chain_blade.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 #include "whirl/sim/trim.hpp"
 
 using namespace whirl;
+using namespace whirl::propeller;
 using namespace whirl::sim;
 
 namespace {

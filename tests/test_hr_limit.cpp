@@ -28,6 +28,7 @@
 #include "reference_propeller.hpp"
 #include "whirl/flutter/propeller.hpp"
 #include "whirl/identify/identify.hpp"
+#include "whirl/propeller/model_file.hpp"
 
 using namespace whirl;
 using namespace whirl::identify;
@@ -38,34 +39,34 @@ namespace {
 constexpr double kV = 100.0;  // m/s: the speed at which every strip sits at its inflow angle
 
 // The HR-limit propeller (see above) for rotation sense `sense`, as a model file text.
-sim::PropellerDefinition hrLimitPropeller(RotationSense sense) {
-    const sim::PropellerDefinition& ref = whirl::test::referencePropeller();
+propeller::PropellerDefinition hrLimitPropeller(RotationSense sense) {
+    const propeller::PropellerDefinition& ref = whirl::test::referencePropeller();
     const double r0 = ref.blade.rootRadius(), R = ref.blade.tipRadius();
     const int ns = ref.aero.n_strips;
     const double w = (R - r0) / ns;
     std::vector<double> radii{r0};
     for (int i = 0; i < ns; ++i) radii.push_back(r0 + (i + 0.5) * w);
     radii.push_back(R);
-    auto at = [&](double r, double sim::Station::*f) { return whirl::test::stationLinear(ref, r, [&](const sim::Station& s) { return s.*f; }); };
+    auto at = [&](double r, double propeller::Station::*f) { return whirl::test::stationLinear(ref, r, [&](const propeller::Station& s) { return s.*f; }); };
     std::string st;
     for (double r : radii) {
         const double phi = std::atan2(kV, ref.omega * r) * kRadToDeg;  // inflow angle (deg)
         st += fmt::format(
             "    - {{r: {:.17g}, chord: {:.17g}, twist: {:.17g}, pitch_axis: 0.25, EA: {:.17g}, EI_flap: {:.17g}, EI_lag: {:.17g}, "
             "GJ: {:.17g}, GA_flap: {:.17g}, GA_lag: {:.17g}, mass: {:.17g}, i_flap: {:.17g}, i_lag: {:.17g}}}\n",
-            r, at(r, &sim::Station::chord), phi, at(r, &sim::Station::EA), at(r, &sim::Station::EI_flap), at(r, &sim::Station::EI_lag),
-            at(r, &sim::Station::GJ), at(r, &sim::Station::GA_flap), at(r, &sim::Station::GA_lag), at(r, &sim::Station::mass),
-            at(r, &sim::Station::i_flap), at(r, &sim::Station::i_lag));
+            r, at(r, &propeller::Station::chord), phi, at(r, &propeller::Station::EA), at(r, &propeller::Station::EI_flap), at(r, &propeller::Station::EI_lag),
+            at(r, &propeller::Station::GJ), at(r, &propeller::Station::GA_flap), at(r, &propeller::Station::GA_lag), at(r, &propeller::Station::mass),
+            at(r, &propeller::Station::i_flap), at(r, &propeller::Station::i_lag));
     }
     const std::string text = fmt::format(
         "kind: propeller\nname: hr-limit\npropeller:\n  n_blades: {}\n  rotation: {}\n  omega: {:.17g}\nblade:\n  stations:\n{}"
         "aero:\n  n_strips: {}\n  cl_alpha: {:.17g}\n  cl_max: 1.5\n  cd_min: 0\n",
         ref.n_blades, toString(sense), ref.omega, st, ns, ref.aero.cl_alpha);
-    return *sim::parseModelText(text, "hr-limit.yaml").propeller;
+    return *propeller::parseModelText(text, "hr-limit.yaml").propeller;
 }
 
 // HR's quasi-steady propeller with the same strips (the trapezoid over midpoints and two zero-chord end stations)
-flutter::HouboltReedPropeller hrOf(const sim::PropellerDefinition& p, double rho) {
+flutter::HouboltReedPropeller hrOf(const propeller::PropellerDefinition& p, double rho) {
     const double r0 = p.blade.rootRadius(), R = p.blade.tipRadius();
     const int ns = p.aero.n_strips;
     const double w = (R - r0) / ns;
@@ -89,7 +90,7 @@ flutter::HouboltReedPropeller hrOf(const sim::PropellerDefinition& p, double rho
 }
 
 // The analytic rigid mass and gyroscopic terms of the simulated blades (all six DOFs), [nf][6][6]
-std::vector<cd> inertiaTerms(const sim::PropellerDefinition& p, double pitch, const std::vector<double>& freq) {
+std::vector<cd> inertiaTerms(const propeller::PropellerDefinition& p, double pitch, const std::vector<double>& freq) {
     const whirl::test::RigidProps rp = whirl::test::rigidProps(p, pitch);
     const double m = rp.m, Ip = rp.I(0, 0), It = rp.I(1, 1), s = rotationSign(p.rotation), Om = p.omega;
     std::vector<cd> H(freq.size() * 36, 0.0);
@@ -110,7 +111,7 @@ std::vector<cd> minus(std::vector<cd> a, const std::vector<cd>& b) {
     for (std::size_t q = 0; q < a.size(); ++q) a[q] -= b[q];
     return a;
 }
-std::vector<cd> aerodynamicPart(const PointTM& tm, const sim::PropellerDefinition& p, double pitch) {
+std::vector<cd> aerodynamicPart(const PointTM& tm, const propeller::PropellerDefinition& p, double pitch) {
     return minus(tm.H, inertiaTerms(p, pitch, tm.freq));
 }
 
@@ -128,7 +129,7 @@ std::vector<cd> hrTm(const flutter::HouboltReedPropeller& hr, const std::vector<
 // The linear method (no pulse: the only errors are the central differences of the linearisation and round-off).
 TEST(HrLimit, RigidQuasiSteadyTmWithoutDragAndSteadyLiftEqualsHoubolt_Reed) {
     for (RotationSense sense : {RotationSense::MinusX, RotationSense::PlusX}) {
-        const sim::PropellerDefinition p = hrLimitPropeller(sense);
+        const propeller::PropellerDefinition p = hrLimitPropeller(sense);
         const double pitch = p.blade.twistAt(0.75 * p.tipRadius());  // collective 0: each strip at its twist
         IdentifySettings set;
         set.method = TmMethod::Linear;
@@ -171,7 +172,7 @@ TEST(HrLimit, RigidQuasiSteadyTmWithoutDragAndSteadyLiftEqualsHoubolt_Reed) {
 // inertia terms, the non-linearity at the pulse amplitude) and shrinks as they are refined: with 402 samples per width
 // (the thesis' resolution) and a fifth of the amplitude the aerodynamic part lies within 1.1e-4 of HR's, 20 times closer.
 TEST(HrLimit, PulseTmConvergesToHoubolt_Reed) {
-    const sim::PropellerDefinition p = hrLimitPropeller(RotationSense::MinusX);
+    const propeller::PropellerDefinition p = hrLimitPropeller(RotationSense::MinusX);
     const double pitch = p.blade.twistAt(0.75 * p.tipRadius());
     IdentifySettings set;
     set.sim.blades = sim::BladeModel::Rigid;

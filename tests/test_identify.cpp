@@ -156,7 +156,7 @@ TEST(Identify, VacuumTmOfRigidBladesIsInertiaPlusGyroscopicAndRoundTripsThroughT
     EXPECT_THROW(checkConfig(trimmed), Error);
 }
 
-// An implausible input (omega typed in rpm: helical tip Mach 5.9, sim/plausibility.hpp) is recorded in the TM file's
+// An implausible input (omega typed in rpm: helical tip Mach 5.9, propeller/plausibility.hpp) is recorded in the TM file's
 // operations, so the warning travels with the TM (whirl flutter repeats it, tests/flutter/test_tm_checks.cpp).
 TEST(Identify, ImplausibleInputsAreRecordedInTheTmFile) {
     ConfigSpec c;

@@ -32,7 +32,7 @@ IdentifySettings modalInAir() {
 }  // namespace
 
 TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
-    const sim::PropellerDefinition& p = whirl::test::referencePropeller();
+    const propeller::PropellerDefinition& p = whirl::test::referencePropeller();
     const double V = 142.0, pitch = 41 * kDegToRad;
     IdentifySettings base = modalInAir();
     base.all_dofs = true;
@@ -82,7 +82,7 @@ TEST(IdentifyQuality, LinearStepIndependentAndMirrorConsistent) {
 // coupling under the steady load make the rest); the thesis' 3 modes lack the torsion mode (mode 4 of this
 // blade) and differ by ~3.6 % in the theta column, which is printed, not asserted.
 TEST(IdentifyQuality, ModalAndChainBladesGiveTheSameTm) {
-    const sim::PropellerDefinition& p = whirl::test::referencePropeller();
+    const propeller::PropellerDefinition& p = whirl::test::referencePropeller();
     const double V = 142.0, pitch = 41 * kDegToRad;
     IdentifySettings chain;
     chain.sim.blades = sim::BladeModel::Chain;

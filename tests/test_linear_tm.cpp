@@ -21,7 +21,7 @@ using namespace whirl::identify;
 using cd = std::complex<double>;
 
 namespace {
-const sim::PropellerDefinition& reference() { return whirl::test::referencePropeller(); }
+const propeller::PropellerDefinition& reference() { return whirl::test::referencePropeller(); }
 
 // largest |a - b| over 0..30 Hz and the six rows of column j, relative to the largest |b| of the column
 
@@ -91,7 +91,7 @@ TEST(LinearTm, HarmonicTransferFunctionOfAKnownSystem) {
 // the pulse's acceleration, tests/test_identify.cpp); the linear method has no pulse: within 1e-8.
 TEST(LinearTm, RigidRotorInVacuumIsInertiaPlusGyroscopic) {
     for (RotationSense sense : {RotationSense::MinusX, RotationSense::PlusX}) {
-        sim::PropellerDefinition p = reference();
+        propeller::PropellerDefinition p = reference();
         p.rotation = sense;
         IdentifySettings set;
         set.method = TmMethod::Linear;
@@ -195,7 +195,7 @@ TEST(LinearTm, PulseTmConvergesToTheLinearTm) {
 // loads on output) with modal blades and the lag states of the unsteady lift: linear and pulse TMs agree as for
 // minus_x (the pulse's own error, ~3e-4 of a column's maximum).
 TEST(LinearTm, PlusXRotorWithLagStatesAgreesWithThePulseTm) {
-    sim::PropellerDefinition p = reference();
+    propeller::PropellerDefinition p = reference();
     p.rotation = RotationSense::PlusX;
     IdentifySettings set;
     set.sim.blades = sim::BladeModel::Modal;
@@ -220,7 +220,7 @@ TEST(LinearTm, PlusXRotorWithLagStatesAgreesWithThePulseTm) {
 // such a rotor has no TM, and identifyPoint refuses it).
 TEST(LinearTm, TwoBladedRotorIsPeriodicThreeBladedIsNot) {
     for (int n : {2, 3}) {
-        sim::PropellerDefinition p = reference();
+        propeller::PropellerDefinition p = reference();
         p.n_blades = n;
         sim::SimSettings s = identificationSimDefaults();
         s.blades = sim::BladeModel::Modal;

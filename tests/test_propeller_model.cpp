@@ -9,11 +9,13 @@
 
 #include <cmath>
 
+#include "whirl/propeller/mass_properties.hpp"
+#include "whirl/propeller/plausibility.hpp"
 #include "whirl/sim/beam_fe.hpp"
-#include "whirl/sim/blade.hpp"
-#include "whirl/sim/plausibility.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
 using namespace whirl;
+using namespace whirl::propeller;
 using namespace whirl::sim;
 
 namespace {

@@ -27,8 +27,8 @@ std::vector<double> freqsOfKind(const sim::ModalAnalysis& ma, const std::string&
     return out;
 }
 
-const sim::BladeDefinition& cantilever() {
-    static const sim::BladeDefinition b = sim::loadModelFile(WHIRL_SOURCE_DIR "/models/examples/uniform_cantilever.yaml").blade;
+const propeller::BladeDefinition& cantilever() {
+    static const propeller::BladeDefinition b = propeller::loadModelFile(WHIRL_SOURCE_DIR "/models/examples/uniform_cantilever.yaml").blade;
     return b;
 }
 }  // namespace

@@ -98,12 +98,12 @@ TEST(SettingsKey, EveryFieldOfEverySettingsStructIsInItsTable) {
     EXPECT_EQ(tableFields<PulseSettings>(), aggregateFields<PulseSettings>());
     EXPECT_EQ(tableFields<IdentifySettings>(), aggregateFields<IdentifySettings>());
     EXPECT_EQ(tableFields<ConfigSpec>(), aggregateFields<ConfigSpec>());
-    EXPECT_EQ(tableFields<sim::PropellerDefinition>(), aggregateFields<sim::PropellerDefinition>());
-    EXPECT_EQ(tableFields<sim::BladeDefinition>(), aggregateFields<sim::BladeDefinition>());
-    EXPECT_EQ(tableFields<sim::Station>(), aggregateFields<sim::Station>());
-    EXPECT_EQ(tableFields<sim::AeroDefinition>(), aggregateFields<sim::AeroDefinition>());
-    EXPECT_EQ(tableFields<sim::HubDefinition>(), aggregateFields<sim::HubDefinition>());
-    EXPECT_EQ(tableFields<sim::OperatingDefinition>(), aggregateFields<sim::OperatingDefinition>());
+    EXPECT_EQ(tableFields<propeller::PropellerDefinition>(), aggregateFields<propeller::PropellerDefinition>());
+    EXPECT_EQ(tableFields<propeller::BladeDefinition>(), aggregateFields<propeller::BladeDefinition>());
+    EXPECT_EQ(tableFields<propeller::Station>(), aggregateFields<propeller::Station>());
+    EXPECT_EQ(tableFields<propeller::AeroDefinition>(), aggregateFields<propeller::AeroDefinition>());
+    EXPECT_EQ(tableFields<propeller::HubDefinition>(), aggregateFields<propeller::HubDefinition>());
+    EXPECT_EQ(tableFields<propeller::OperatingDefinition>(), aggregateFields<propeller::OperatingDefinition>());
     // the counting itself sees a field that a table lacks
     struct Two {
         double a = 0, b = 0;

@@ -11,7 +11,8 @@
 #include "whirl/identify/identify.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/identify/tm_set.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/mass_properties.hpp"
+#include "whirl/propeller/model_file.hpp"
 
 #include "reference_propeller.hpp"
 
@@ -72,12 +73,12 @@ TEST(TmOps, RemoveMassLeavesOnlyGyroscopicTerms) {
 // 25 beam elements, whirl::test::rigidProps), ~7e-4 of it, at each speed's own pitch to 1e-8, while a wrong pitch
 // (the 20 deg of the first speed at 50 deg) is off by the pitch effect, 1.6e-3 of It.
 TEST(TmOps, MassRemovalUsesEachSpeedsOwnTrimPitch) {
-    const sim::PropellerDefinition p = whirl::test::referencePropeller();
+    const propeller::PropellerDefinition p = whirl::test::referencePropeller();
     const double pitch[2] = {20 * kDegToRad, 50 * kDegToRad};
-    sim::PropellerMassProperties exact[2];
+    propeller::PropellerMassProperties exact[2];
     whirl::test::RigidProps simulated[2];
     for (int i = 0; i < 2; ++i) {
-        exact[i] = sim::propellerMassProperties(p, p.collectiveFor(pitch[i]));
+        exact[i] = propeller::propellerMassProperties(p, p.collectiveFor(pitch[i]));
         simulated[i] = whirl::test::rigidProps(p, pitch[i]);
     }
     // what depends on the pitch: not the mass; the polar and transverse inertia
@@ -201,7 +202,7 @@ TEST(TmOps, RotationSenseFlipEqualsTheMirroredPropeller) {
     // plus_x TM equals the flipped minus_x TM. Thesis Eq. A.2 agrees on the lateral block but not on the
     // thrust/torque couplings H_x,phi and H_phi,x, which are non-zero here (the hub roll changes the
     // absolute spin rate): A.2 was not verified in the thesis (Appendix A.2) and is wrong there.
-    sim::PropellerDefinition p = sim::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     IdentifySettings set;
     set.sim.blades = sim::BladeModel::Rigid;
     set.axial = true;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 
+#include "whirl/propeller/model_file.hpp"
 #include "whirl/sim/aero.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
@@ -60,7 +61,7 @@ TEST(UnsteadyLift, JonesWagnerStripReproducesTheodorsen) {
 }
 
 TEST(UnsteadyLift, SteadyStateUnchangedAndLiftLagsUnderMotion) {
-    const PropellerDefinition p = loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
+    const PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
     SimSettings qs;
     qs.blades = BladeModel::Rigid;
     qs.v = 142.0;

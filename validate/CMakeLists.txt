@@ -3,5 +3,5 @@
 # (whirl_flutter). The only library that links all three; the Simbody side stays behind pylon_sim.hpp.
 add_library(whirl_validate src/pylon_validation.cpp src/pylon_structure.cpp)
 target_include_directories(whirl_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(whirl_validate PUBLIC whirl_sim whirl_identify whirl_flutter whirl_common
+target_link_libraries(whirl_validate PUBLIC whirl_propeller whirl_sim whirl_identify whirl_flutter whirl_common
   PRIVATE fmt::fmt spdlog::spdlog Threads::Threads)

@@ -5,6 +5,7 @@
 #include "whirl/dlm/aero.hpp"
 #include "whirl/dlm/model_input.hpp"
 #include "whirl/flutter/aero.hpp"
+#include "whirl/flutter/hr_propeller_file.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
@@ -544,7 +545,7 @@ std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& inf
     if (mirror) tm::flipRotationSense(t);
     sense = senseOf(t.rotation);
     omega = t.omega;
-    for (const std::string& op : t.operations)  // the identification's warnings about its inputs (sim/plausibility.hpp)
+    for (const std::string& op : t.operations)  // the identification's warnings about its inputs (propeller/plausibility.hpp)
         if (op.rfind(tm::kInputWarning, 0) == 0) info.input_warnings.push_back(fmt::format("TM file {}: {}", file, op));
     // a TM of a trim that did not converge is refused unless the attachment accepts it explicitly
     std::string unconverged;
@@ -665,8 +666,8 @@ void checkKeysOfModel(const Record& a, const std::string& model) {
 }
 }  // namespace
 
-ModalModelFile loadModalModelFile(const std::string& path, const PropellerFileResolver& resolver) {
-    return parseModalModelText(schema::readTextFile(path), path, resolver);
+ModalModelFile loadModalModelFile(const std::string& path) {
+    return parseModalModelText(schema::readTextFile(path), path);
 }
 
 namespace {
@@ -688,7 +689,7 @@ void refuseOldLagKey(const std::string& text, const std::string& path) {
 }
 }  // namespace
 
-ModalModelFile parseModalModelText(const std::string& text, const std::string& path, const PropellerFileResolver& resolver) {
+ModalModelFile parseModalModelText(const std::string& text, const std::string& path) {
     refuseOldLagKey(text, path);
     const Record r = Record::parseText(text, path, modalFileSchema());
     ModalModelFile out;
@@ -844,10 +845,9 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
         std::shared_ptr<const PropellerModel> model, steady;
         const Mat4d T = transformOf(a.text("transform"));
         if (info.model == "hr") {
-            if (!resolver) a.fail("propeller_file", "propeller files cannot be read here (no resolver given)");
-            HrFromPropellerFile req{resolvePath(a.file(), a.text("propeller_file")), a.file(), a.line("propeller_file"),
-                                    a.path("propeller_file")};
-            HouboltReedParams p = resolver(req);
+            const std::string propeller_path = resolvePath(a.file(), a.text("propeller_file"));
+            if (!fs::exists(propeller_path)) a.fail("propeller_file", "the propeller file does not exist", propeller_path);
+            HouboltReedParams p = hrParamsFromPropellerFile(propeller_path);
             if (a.boolean("mirror")) {
                 if (!a.has("rotation")) a.fail("mirror", "needs the mirrored propeller's `rotation` (opposite to the propeller file's)");
                 if (p.sense == sense)
@@ -867,7 +867,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
                        fmt::format("the propeller file's operating.rho = {} kg/m^3 differs from flutter.rho = {} kg/m^3, which this "
                                    "file does not state (its default): state flutter.rho",
                                    p.rho, out.rho),
-                       req.path);
+                       propeller_path);
             info.checks.push_back(std::abs(p.rho - out.rho) > 1e-9 * out.rho
                                       ? fmt::format("rho: flutter.rho = {} kg/m^3 (the propeller file's operating.rho {} kg/m^3 not used)",
                                                     out.rho, p.rho)
@@ -882,7 +882,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
                 p.omega_rot = omega;
             }
             omega = p.omega_rot;
-            info.source = req.path;
+            info.source = propeller_path;
             try {
                 model = std::make_shared<HouboltReedPropeller>(p);
             } catch (const InputError&) {

@@ -94,7 +94,7 @@ sim::HubMotion pulseMotion(const PulseSettings& ps, int dof, double A) {
     return m;
 }
 
-PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075) {
+PointTM identifyPoint(const propeller::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075) {
     const PulseSettings& ps = set.pulse;
     if (!(ps.f_max > 0) || ps.samples_per_width < 8 || ps.record_widths < 2 || !(ps.amplitude > 0))
         throw Error("identify: pulse settings need f_max > 0, samples_per_width >= 8, record_widths >= 2, amplitude > 0");

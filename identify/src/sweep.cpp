@@ -15,8 +15,8 @@
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/parallel.hpp"
+#include "whirl/propeller/plausibility.hpp"
 #include "whirl/schema.hpp"
-#include "whirl/sim/plausibility.hpp"
 
 namespace whirl::identify {
 
@@ -195,7 +195,7 @@ std::vector<SweepCaseResult> SweepPlan::assemble(const std::vector<char>& reused
 SweepResult sweep(const std::vector<ConfigSpec>& cases, const SweepOptions& opt) {
     const SweepPlan plan(cases, opt.out_dir);
     for (const ConfigSpec& c : cases)  // once per case (its TM files record them too)
-        for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) spdlog::warn("sweep: case {}: {}", c.name, w);
+        for (const std::string& w : propeller::plausibilityWarnings(c.prop, c.v)) spdlog::warn("sweep: case {}: {}", c.name, w);
     const bool sharded = opt.shards > 0;
     if (sharded && (opt.shard < 1 || opt.shard > opt.shards))
         throw Error(fmt::format("sweep: shard {} of {}: shards are numbered 1..{}", opt.shard, opt.shards, opt.shards));

@@ -8,7 +8,7 @@
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
-#include "whirl/sim/plausibility.hpp"
+#include "whirl/propeller/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
 
 namespace whirl::identify {
@@ -55,7 +55,7 @@ bool ConfigSpec::linearityAt(std::size_t iv) const {
 namespace {
 // the attributes of the configuration's TM file (all but its data and operations)
 void setAttributes(const ConfigSpec& c, tm::TransferMatrixSet& t) {
-    const sim::PropellerDefinition& p = c.prop;
+    const propeller::PropellerDefinition& p = c.prop;
     t.frame = "P";  // frame P of conventions.hpp (the TM file format names it "P")
     t.units = "SI";
     t.rotation = toString(p.rotation);
@@ -139,7 +139,7 @@ tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<Point
         t.operations.push_back(fmt::format("m_scale {:g} with keep_polar_inertia: polar inertia {:+.6g} kg m^2 added as gyroscopic "
                                            "terms (the rotor keeps its nominal polar inertia, thesis §3.1.2)",
                                            c.prop.blade.m_scale, pts.front().polar_compensation));
-    for (const std::string& w : sim::plausibilityWarnings(c.prop, c.v)) t.operations.push_back(std::string(tm::kInputWarning) + w);
+    for (const std::string& w : propeller::plausibilityWarnings(c.prop, c.v)) t.operations.push_back(std::string(tm::kInputWarning) + w);
     return t;
 }
 

@@ -88,20 +88,6 @@ std::string errorOf(const std::string& text) {
     return "no error";
 }
 
-// Houbolt-Reed parameters of a plain 5-blade propeller (the test needs the attachment to load, not sim/).
-whirl::flutter::HouboltReedParams testPropeller(const whirl::flutter::HrFromPropellerFile&) {
-    whirl::flutter::HouboltReedParams p;
-    p.n_blades = 5;
-    p.radius = 1.25;
-    for (int i = 0; i <= 20; ++i) {
-        p.r.push_back(0.25 + 1.0 * i / 20.0);
-        p.chord.push_back(0.15);
-    }
-    p.omega_rot = 168.3;
-    p.polar_inertia = 3.597;
-    return p;
-}
-
 }  // namespace
 
 TEST(AirframeFile, SiAndTmmsGiveTheSameModes) {
@@ -281,7 +267,7 @@ TEST(AirframeExport, NastranFilesAndModalFileReproduceTheModalResult) {
     }
 
     // the inline modal file with the flutter reader: the elastic modes 7-50, frequencies and hub modes in frame P (SI)
-    const whirl::flutter::ModalModelFile mf = whirl::flutter::loadModalModelFile(f.modal_yaml, testPropeller);
+    const whirl::flutter::ModalModelFile mf = whirl::flutter::loadModalModelFile(f.modal_yaml);
     const int k0 = r.rigidModeCount();
     ASSERT_EQ(k0, 6);
     ASSERT_EQ(mf.model.M.rows(), n - k0);
@@ -321,8 +307,8 @@ TEST(AirframeExport, InlineAndNastranModalFilesGiveTheSameFlutterSolution) {
     const wa::ModalResult r = wa::solveModes(af.model, o);
     const std::string dir = tempDir("flutter");
     const wa::ExportedFiles f = wa::exportModalModel(af, r, wa::classifyModes(af.model, r), dir);
-    const auto a = whirl::flutter::loadModalModelFile(f.modal_yaml, testPropeller);
-    const auto b = whirl::flutter::loadModalModelFile(f.nastran_yaml, testPropeller);
+    const auto a = whirl::flutter::loadModalModelFile(f.modal_yaml);
+    const auto b = whirl::flutter::loadModalModelFile(f.nastran_yaml);
     ASSERT_EQ(b.units, "t-mm-s");
     ASSERT_EQ(a.model.M.rows(), 20);  // elastic modes 7-26 in both (NASTRAN: modes "7:26")
     ASSERT_EQ(b.model.M.rows(), 20);

@@ -35,11 +35,10 @@ else()
 endif()
 gtest_discover_tests(test_tm_file DISCOVERY_TIMEOUT 60)
 
-# `whirl hr / flutter / map` end to end (the real binary) against the library. Links sim/ only to build
-# the Houbolt-Reed parameters of the propeller file independently of the app.
+# `whirl hr / flutter / map` end to end (the real binary) against the library.
 if(TARGET whirl)
   add_executable(test_flutter_cli test_flutter_cli.cpp)
-  target_link_libraries(test_flutter_cli PRIVATE whirl_flutter whirl_sim whirl_nastran whirl_common GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(test_flutter_cli PRIVATE whirl_flutter whirl_nastran whirl_common GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_flutter_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_flutter_cli whirl)
   gtest_discover_tests(test_flutter_cli TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

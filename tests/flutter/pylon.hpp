@@ -4,7 +4,12 @@
 #include "whirl/flutter/model.hpp"
 #include "whirl/flutter/propeller.hpp"
 
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <string>
 
 namespace whirl::flutter::test {
 
@@ -49,6 +54,36 @@ inline HouboltReedParams testBlade(RotationSense sense, LiftLag lag) {
         p.chord.push_back(0.22 - 0.10 * t);
     }
     return p;
+}
+
+// The test blade as a propeller model file (`kind: propeller`) for the `model: hr` attachments of modal files, which
+// flutter/ reads itself: 5 blades, R = 1.25 m, Omega = 168.3 rad/s, minus_x, lift slope 2 pi, operating.rho `rho`,
+// two stations (r = 0.25 m, chord 0.22 m; r = 1.25 m, chord 0.12 m) so that the 41 Houbolt-Reed stations carry the
+// linear taper of testBlade. A uniform untwisted blade at blade angle 0 (m = 1 kg/m, i_lag = 1e-3 kg m) has the polar
+// inertia N (m (R^3 - r0^3) / 3 + i_lag (R - r0)) = 3.2342 kg m^2 about x_P; the hub adds the rest of the thesis'
+// 3.597 kg m^2 (Table 3.2). Writes `file` and returns its path.
+inline std::string writeTestPropellerFile(const std::filesystem::path& file, double rho = Pylon::rho) {
+    constexpr double n = 5, r0 = 0.25, R = Pylon::R, m = 1.0, i_lag = 1e-3;
+    const double blades = n * (m * (R * R * R - r0 * r0 * r0) / 3.0 + i_lag * (R - r0));
+    const std::string section = "EA: 1.0e8, EI_flap: 1.0e4, EI_lag: 1.0e5, GJ: 1.0e4, GA_flap: 1.0e7, GA_lag: 1.0e7, "
+                                "mass: 1.0, i_flap: 1.0e-4, i_lag: 1.0e-3";
+    std::ofstream(file) << fmt::format(R"(kind: propeller
+name: test-blade
+propeller:
+  n_blades: 5
+  omega: {}
+  hub: {{polar_inertia: {:.17g}}}
+blade:
+  stations:
+    - {{r: 0.25, chord: 0.22, {}}}
+    - {{r: 1.25, chord: 0.12, {}}}
+aero:
+  cl_alpha: {:.17g}
+operating:
+  rho: {}
+)",
+                                       Pylon::Omega, 3.597 - blades, section, section, 2.0 * kPi, rho);
+    return file.string();
 }
 
 }  // namespace whirl::flutter::test

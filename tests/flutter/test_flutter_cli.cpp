@@ -1,12 +1,14 @@
 // `whirl hr`, `whirl flutter`, `whirl map` end to end (the real binary) against the library.
 // References: issue 5 (CLI and outputs); SPEC §4 for models/2dof.yaml.
-// The suite FlutterCliPlumbing compares the command line with the library path on the same inputs: it rebuilds
-// the Houbolt-Reed parameters of the propeller file as the app does (41 equally spaced stations from root to tip,
-// chord interpolated linearly, polar inertia of the blades + hub from sim::propellerMassProperties), so it checks
-// plumbing (parsing, options, outputs), not physics: the physics of these numbers stand on the independent
-// references of test_hr_exact.cpp, test_gyro_2dof.cpp and test_solver_trust.cpp. The physics checks here
-// (backward whirl of the 2-DOF flutter mode, the DMIG round trip) do not depend on that copy.
+// The suite FlutterCliPlumbing compares the command line with the library path on the same inputs: the Houbolt-Reed
+// parameters of the propeller file come from the library function the command line uses itself
+// (flutter::hrParamsFromPropellerFile: 41 equally spaced stations from root to tip, chord interpolated linearly,
+// polar inertia of the blades + hub from propeller::propellerMassProperties), so it checks plumbing (parsing,
+// options, outputs), not physics: the physics of these numbers stand on the independent references of
+// test_hr_exact.cpp, test_gyro_2dof.cpp and test_solver_trust.cpp. The physics checks here (backward whirl of the
+// 2-DOF flutter mode, the DMIG round trip) do not depend on that function.
 #include "whirl/error.hpp"
+#include "whirl/flutter/hr_propeller_file.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
@@ -15,7 +17,6 @@
 #include "whirl/nastran/dmig.hpp"
 #include "whirl/tm_file.hpp"
 #include "whirl/tm_ops.hpp"
-#include "whirl/sim/blade.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -55,23 +56,6 @@ RunResult runWhirl(const std::string& args, const fs::path& dir) {
     return clitest::runWhirl(v, dir);
 }
 std::string slurp(const fs::path& p) { return clitest::readFile(p); }
-
-HouboltReedParams hrParams(const std::string& file) {
-    const sim::PropellerDefinition p = sim::loadPropeller(file);
-    HouboltReedParams h;
-    h.n_blades = p.n_blades;
-    h.radius = p.tipRadius();
-    h.omega_rot = p.omega;
-    h.sense = p.rotation;
-    h.lift_slope = p.aero.cl_alpha;
-    for (int i = 0; i < 41; ++i) {
-        const double r = p.blade.rootRadius() + p.blade.length() * i / 40.0;
-        h.r.push_back(r);
-        h.chord.push_back(p.blade.chordAt(r));
-    }
-    h.polar_inertia = sim::propellerMassProperties(p, p.collectiveFor(p.nominal_pitch_075)).inertia_P[0][0] + p.extra_polar_inertia;
-    return h;
-}
 }  // namespace
 
 TEST(FlutterCliPlumbing, TwoDofFlutterSpeedEqualsTheLibraryPath) {
@@ -81,9 +65,8 @@ TEST(FlutterCliPlumbing, TwoDofFlutterSpeedEqualsTheLibraryPath) {
         ASSERT_EQ(r.code, 0) << r.err;
         const json j = json::parse(r.out);
         ASSERT_FALSE(j["flutter_points"].empty()) << r.out.substr(0, 2000);
-        // library: the same file parsed with this test's own resolver, the same speeds
-        const ModalModelFile m = loadModalModelFile(kSource + "/models/2dof.yaml",
-                                                    [](const HrFromPropellerFile& q) { return hrParams(q.path); });
+        // library: the same file parsed by the library, the same speeds
+        const ModalModelFile m = loadModalModelFile(kSource + "/models/2dof.yaml");
         SolverOptions o;
         o.method = std::string(method) == "pk" ? Method::PK : Method::GMethod;
         const FlutterResult lib = solveFlutter(m.model, m.speeds, o);
@@ -123,7 +106,7 @@ TEST(FlutterCliPlumbing, HrMatricesEqualTheLibraryPath) {
         const RunResult r = runWhirl(fmt::format("hr {} --v 100,142 --rho 1.255 --json{}", prop, *lag ? std::string(" --lag ") + lag : ""), d);
         ASSERT_EQ(r.code, 0) << r.err;
         const json j = json::parse(r.out);
-        HouboltReedParams p = hrParams(prop);
+        HouboltReedParams p = hrParamsFromPropellerFile(prop);
         p.rho = 1.255;
         p.lift_lag = liftLagFromString(*lag ? lag : "at_075R");
         const HouboltReedPropeller hr(p);
@@ -159,7 +142,7 @@ TEST(FlutterCli, HrUsesThePropellerFilesDensity) {
     const json j = json::parse(r.out);
     EXPECT_EQ(j["rho_kg_m3"].get<double>(), 1.225);
     EXPECT_EQ(j["rho_source"], "the propeller file's operating.rho");
-    HouboltReedParams p = hrParams(prop);
+    HouboltReedParams p = hrParamsFromPropellerFile(prop);
     p.rho = 1.225;
     const Mat6d K = HouboltReedPropeller(p).stiffness(100.0);
     for (int a = 0; a < 6; ++a)
@@ -442,7 +425,7 @@ TEST(FlutterCliPlumbing, HrExportNastranEqualsTheLibraryPathMatrices) {
     const std::string prop = kSource + "/models/propeller.yaml";
     ASSERT_EQ(runWhirl(fmt::format("hr {} --v 100,142 --rho 1.255 --nastran {} --grid 7", prop, (d / "si").string()), d).code, 0);
     ASSERT_EQ(runWhirl(fmt::format("hr {} --v 100,142 --rho 1.255 --nastran {} --grid 7 --units t-mm-s", prop, (d / "tmm").string()), d).code, 0);
-    HouboltReedParams p = hrParams(prop);
+    HouboltReedParams p = hrParamsFromPropellerFile(prop);
     p.rho = 1.255;
     const HouboltReedPropeller hr(p);
     const tm::UnitFactors uf = tm::unitFactorsToSi("t-mm-s");

@@ -14,6 +14,7 @@
 #include "whirl/dlm/aero.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/aero.hpp"
+#include "whirl/flutter/hr_propeller_file.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
@@ -35,23 +36,20 @@ using whirl::flutter::test::testBlade;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double kRotorInertia = 3.597;  // thesis Table 3.2 (blades' polar inertia)
-
-// Test resolver: the test blade of pylon.hpp for any propeller file (flutter/ does not read propeller files).
-HouboltReedParams testParams() {
-    HouboltReedParams p = testBlade(RotationSense::MinusX, LiftLag::At075R);
-    p.polar_inertia = kRotorInertia;
-    return p;
-}
-PropellerFileResolver testResolver() {
-    return [](const HrFromPropellerFile&) { return testParams(); };
-}
-
 fs::path tmpDir() {
     const fs::path d = fs::temp_directory_path() / ("whirl_modal_test_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
 }
+
+// The propeller file `p.yaml` of the `model: hr` attachments: the test blade of pylon.hpp (polar inertia 3.597 kg m^2,
+// thesis Table 3.2) in the folder `dir` of the model files that name it, with operating.rho `rho`.
+std::string testPropellerFile(const fs::path& dir = tmpDir(), double rho = Pylon::rho) {
+    fs::create_directories(dir);
+    return whirl::flutter::test::writeTestPropellerFile(dir / "p.yaml", rho);
+}
+// Its Houbolt-Reed parameters, as the model file reader gets them.
+HouboltReedParams testParams() { return hrParamsFromPropellerFile(testPropellerFile()); }
 std::string writeFile(const std::string& name, const std::string& text) {
     const fs::path p = tmpDir() / name;
     std::ofstream(p) << text;
@@ -77,9 +75,9 @@ const char* kHub2 = R"(    hub_modes:
 
 // Expects an InputError whose message is "FILE:LINE: key 'KEY': ..." containing `needle`.
 void expectInputError(const std::string& file, const std::string& text, int line, const std::string& key,
-                      const std::string& needle, const PropellerFileResolver& res = testResolver()) {
+                      const std::string& needle) {
     try {
-        parseModalModelText(text, file, res);
+        parseModalModelText(text, file);
         ADD_FAILURE() << "no exception; expected one for key " << key;
     } catch (const InputError& e) {
         const std::string m = e.what();
@@ -113,7 +111,7 @@ std::vector<double> speeds(double a, double b, int n) {
 
 TEST(ModalFile, TwoDofModelIsThePylonOfSpec4) {
     const std::string path = std::string(WHIRL_SOURCE_DIR) + "/models/2dof.yaml";
-    const ModalModelFile f = loadModalModelFile(path, testResolver());
+    const ModalModelFile f = loadModalModelFile(path);
     const ModalModel ref = Pylon::structure();
     EXPECT_TRUE(f.model.M.isApprox(ref.M, 1e-15));
     EXPECT_TRUE(f.model.K.isApprox(ref.K, 1e-15));
@@ -125,8 +123,9 @@ TEST(ModalFile, TwoDofModelIsThePylonOfSpec4) {
     EXPECT_NEAR(f.speeds.front(), 0.2 * 142.0, 1e-12);
     EXPECT_NEAR(f.speeds.back(), 1.4 * 142.0, 1e-12);
     EXPECT_NEAR(f.propellers[0].added_polar_inertia, 3.093, 1e-15);
-    // same flutter point as the hand-built model: HR (rho 1.255, lag) + gyroscopic 3.597 + 3.093 kg m^2
-    HouboltReedParams p = testParams();
+    // same flutter point as the hand-built model: HR of models/propeller.yaml (rho 1.255, lag) + gyroscopic ~3.6 +
+    // 3.093 kg m^2
+    HouboltReedParams p = hrParamsFromPropellerFile(std::string(WHIRL_SOURCE_DIR) + "/models/propeller.yaml");
     p.rho = 1.255;
     ModalModel m = Pylon::structure();
     m.propellers.push_back({"hr", Pylon::phi(), std::make_shared<HouboltReedPropeller>(p)});
@@ -159,7 +158,7 @@ TEST(ModalFile, DerivativeSetEqualsStripTheoryHr) {
         const std::string text = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr_derivatives\n" + kHub2 +
                                  "    derivatives:\n      radius: 1.25\n      omega: 168.3\n      axisymmetric: " +
                                  (axisym ? "true\n" : "false\n") + coeffs(d, axisym) + "flutter:\n  rho: 1.255\n";
-        const ModalModelFile f = parseModalModelText(text, "derivs.yaml", testResolver());
+        const ModalModelFile f = parseModalModelText(text, "derivs.yaml");
         Mat6c H0, H1;
         ASSERT_TRUE(f.propellers[0].aero_model->affine(V, H0, H1));
         const Mat6d K = hr.stiffness(V), D = hr.damping(V);
@@ -174,7 +173,7 @@ TEST(ModalFile, DerivativeSetEqualsStripTheoryHr) {
                               fmt::format("        - J: {:.17g}\n", J1) + coeffs(hr.derivatives(V1), false, "          ") +
                               fmt::format("        - J: {:.17g}\n", J2) + coeffs(hr.derivatives(V2), false, "          ") +
                               "flutter:\n  rho: 1.255\n";
-    const ModalModelFile f = parseModalModelText(fixed, "table.yaml", testResolver());
+    const ModalModelFile f = parseModalModelText(fixed, "table.yaml");
     for (double v : {V1, V2}) {
         Mat6c H0, H1;
         f.propellers[0].aero_model->affine(v, H0, H1);
@@ -197,7 +196,7 @@ aero:
 flutter:
   rho: 1.2
 )";
-    const ModalModelFile f = parseModalModelText(text, "strip.yaml", testResolver());
+    const ModalModelFile f = parseModalModelText(text, "strip.yaml");
     ASSERT_TRUE(f.model.aero.has_value());
     EXPECT_EQ(f.model.aero->ref_length, 0.25);
     for (double k : {0.0, 0.05, 0.3, 1.2}) {
@@ -223,8 +222,8 @@ aero:
     - {span: 1.0, chord: 0.5, elastic_axis: -0.2, plunge: [0.5, -0.2], pitch: [0.4, 0.7], centre: [0.1, 1.5, 0]}
 )";
     const std::string ss = "  slipstreams:\n    - {name: right, hub: [-2, 1.6, 0.1], diameter: 2.5, thrust_over_q: 0.2851}\n";
-    const ModalModelFile a = parseModalModelText(base + "flutter:\n  rho: 1.2\n", "strips.yaml", testResolver());
-    const ModalModelFile b = parseModalModelText(base + ss + "flutter:\n  rho: 1.2\n", "strips.yaml", testResolver());
+    const ModalModelFile a = parseModalModelText(base + "flutter:\n  rho: 1.2\n", "strips.yaml");
+    const ModalModelFile b = parseModalModelText(base + ss + "flutter:\n  rho: 1.2\n", "strips.yaml");
     const double w = dlm::slipstreamFactor(2.5, 1.0, 0.2851);
     ASSERT_GT(w, 1.01);
     MatXd P(2, 2);
@@ -237,7 +236,7 @@ aero:
     std::string nocentre = base + ss;
     nocentre.replace(nocentre.find(", centre: [0.1, -1.5, 0]"), 24, "");
     try {
-        parseModalModelText(nocentre, "strips.yaml", testResolver());
+        parseModalModelText(nocentre, "strips.yaml");
         FAIL() << "no error";
     } catch (const InputError& e) {
         EXPECT_EQ(e.key(), "aero.strips[0].centre");
@@ -246,7 +245,7 @@ aero:
     std::string miss = base + ss;
     miss.replace(miss.find("hub: [-2, 1.6, 0.1]"), 19, "hub: [-2, 9.0, 0.1]");
     try {
-        parseModalModelText(miss, "strips.yaml", testResolver());
+        parseModalModelText(miss, "strips.yaml");
         FAIL() << "no error";
     } catch (const InputError& e) {
         EXPECT_EQ(e.key(), "aero.slipstreams");
@@ -256,7 +255,7 @@ aero:
 TEST(ModalFile, TypicalSectionExampleMatchesHodgesPierce) {
     // models/examples/typical_section.yaml: Hodges & Pierce (2002) §5.5-5.6, U_F / (b omega_theta) = 2.165,
     // omega_F / omega_theta = 0.6545 (issue 5: within 1 %), b = 0.5 m, omega_theta = 50 rad/s
-    const ModalModelFile f = loadModalModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/examples/typical_section.yaml", nullptr);
+    const ModalModelFile f = loadModalModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/examples/typical_section.yaml");
     for (Method method : {Method::GMethod, Method::PK}) {
         SolverOptions o;
         o.method = method;
@@ -290,7 +289,10 @@ propellers:
 flutter:
   rho: 1.255
 )";
-    const ModalModelFile a = parseModalModelText(si, "si.yaml", testResolver()), b = parseModalModelText(tmm, "tmm.yaml", testResolver());
+    const fs::path dir = tmpDir() / "tmm_units";
+    fs::create_directories(dir);
+    fs::copy_file(testPropellerFile(), dir / "x.yaml", fs::copy_options::overwrite_existing);
+    const ModalModelFile a = parseModalModelText(si, (dir / "si.yaml").string()), b = parseModalModelText(tmm, (dir / "tmm.yaml").string());
     EXPECT_TRUE(b.model.M.isApprox(a.model.M, 1e-14));
     EXPECT_TRUE(b.model.propellers[0].phi.isApprox(a.model.propellers[0].phi, 1e-14));
     const auto V = speeds(1.0, 300.0, 61);
@@ -318,24 +320,24 @@ propellers:
     hub_modes_file: phi.csv
 )";
     const std::string path = writeFile("csv.yaml", text);
-    const ModalModelFile f = loadModalModelFile(path, nullptr);
+    const ModalModelFile f = loadModalModelFile(path);
     EXPECT_TRUE(f.model.M.isApprox(Pylon::structure().M, 1e-15));
     EXPECT_TRUE(f.model.K.isApprox(Pylon::structure().K, 1e-15));
     EXPECT_TRUE(f.model.propellers[0].phi.isApprox(Pylon::phi(), 1e-15));
     // the same matrices from an HDF5 file (FILE.h5:/dataset)
     h5::writeFile((tmpDir() / "modes.h5").string(), {{"M", {2, 2}, {34.82, 0, 0, 34.82}}, {"K", {2, 2}, {1.37e5, 0, 0, 1.66e5}}}, {});
     std::string h5text = replaced(replaced(text, "mass_file: M.csv", "mass_file: modes.h5:/M"), "stiffness_file: K.csv", "stiffness_file: modes.h5:/K");
-    const ModalModelFile g = loadModalModelFile(writeFile("h5.yaml", h5text), nullptr);
+    const ModalModelFile g = loadModalModelFile(writeFile("h5.yaml", h5text));
     EXPECT_TRUE(g.model.M.isApprox(f.model.M, 1e-15));
     EXPECT_TRUE(g.model.K.isApprox(f.model.K, 1e-15));
     expectInputError((tmpDir() / "h5bad.yaml").string(), replaced(h5text, "modes.h5:/K", "modes.h5:/nothing"), 6,
-                     "structure.stiffness_file", "no dataset '/nothing'", nullptr);
+                     "structure.stiffness_file", "no dataset '/nothing'");
     // a bad number in the CSV: the CSV file and its line are named
     writeFile("Kbad.csv", "1.37e5 0\n0 x1.66e5\n");
     std::string bad = text;
     bad.replace(bad.find("K.csv"), 5, "Kbad.csv");
     try {
-        loadModalModelFile(writeFile("csvbad.yaml", bad), nullptr);
+        loadModalModelFile(writeFile("csvbad.yaml", bad));
         ADD_FAILURE() << "no exception";
     } catch (const InputError& e) {
         EXPECT_NE(e.file().find("Kbad.csv"), std::string::npos) << e.what();
@@ -392,12 +394,12 @@ std::string writeTm(const std::string& name, const std::string& frame, const std
 TEST(ModalFileBadInput, TmFileFrameUnitsRotation) {
     const std::string good = writeTm("good.h5", "P", "SI", "minus_x");
     const std::string path = (tmpDir() / "tm.yaml").string();
-    EXPECT_NO_THROW(parseModalModelText(tmModel(good, ""), path, nullptr));
+    EXPECT_NO_THROW(parseModalModelText(tmModel(good, ""), path));
     const std::string other = writeTm("frame.h5", "FE global (x aft, z up)", "SI", "minus_x");
     expectInputError(path, tmModel(other, ""), 11, "propellers[0].tm_file", "frame 'FE global (x aft, z up)' does not match the attachment's tm_frame 'P'");
     const std::string tmm = writeTm("tmm.h5", "P", "t-mm-s", "minus_x");
     expectInputError(path, tmModel(tmm, ""), 11, "propellers[0].tm_file", "units 't-mm-s' do not match the attachment's tm_units 'SI'");
-    EXPECT_NO_THROW(parseModalModelText(tmModel(tmm, "    tm_units: t-mm-s\n"), path, nullptr));
+    EXPECT_NO_THROW(parseModalModelText(tmModel(tmm, "    tm_units: t-mm-s\n"), path));
     expectInputError(path, tmModel(good, "    rotation: plus_x\n"), 12, "propellers[0].rotation", "rotation sense is 'minus_x'");
     // a file that is not a TM file: the model file's key and the TM file are named
     const std::string junk = writeFile("junk.h5", "not hdf5");
@@ -407,7 +409,7 @@ TEST(ModalFileBadInput, TmFileFrameUnitsRotation) {
 TEST(ModalFileBadInput, SpeedsBeyondTheTmRange) {
     const std::string good = writeTm("range.h5", "P", "SI", "minus_x");
     const std::string path = (tmpDir() / "range.yaml").string();
-    const ModalModelFile f = parseModalModelText(tmModel(good, ""), path, nullptr);
+    const ModalModelFile f = parseModalModelText(tmModel(good, ""), path);
     EXPECT_NO_THROW(checkSpeeds(f, speeds(0.0, 142.0, 11), "--v-range"));
     try {
         checkSpeeds(f, speeds(0.0, 150.0, 11), "--v-range");
@@ -418,7 +420,7 @@ TEST(ModalFileBadInput, SpeedsBeyondTheTmRange) {
         EXPECT_EQ(e.key(), "propellers[0].tm_file");
         EXPECT_NE(std::string(e.what()).find("above the TM file's last speed 142 m/s"), std::string::npos) << e.what();
     }
-    const ModalModelFile g = parseModalModelText(tmModel(good, "    v_extrapolation: true\n"), path, nullptr);
+    const ModalModelFile g = parseModalModelText(tmModel(good, "    v_extrapolation: true\n"), path);
     EXPECT_NO_THROW(checkSpeeds(g, speeds(0.0, 150.0, 11), "--v-range"));
     EXPECT_NO_THROW(solveFlutter(g.model, speeds(0.0, 150.0, 11)));
 }
@@ -430,7 +432,7 @@ TEST(ModalFile, LiftLagKeyChoosesTheHrLag) {
     int i = 0;
     for (const char* lag : {"", "per_strip", "none"}) {
         const std::string t = head + (*lag ? std::string("    lift_lag: ") + lag + "\n" : std::string()) + kHub2;
-        const ModalModelFile f = parseModalModelText(t, "m.yaml", testResolver());
+        const ModalModelFile f = parseModalModelText(t, (fs::path(testPropellerFile()).parent_path() / "m.yaml").string());
         const auto* hr = dynamic_cast<const HouboltReedPropeller*>(f.model.propellers.at(0).model.get());
         ASSERT_NE(hr, nullptr);
         EXPECT_STREQ(toString(hr->params().lift_lag), *lag ? lag : "at_075R");
@@ -453,7 +455,7 @@ TEST(ModalFileBadInput, PropellerKeysMustFitTheModel) {
     t = std::string(kStructure2) + "propellers:\n  - name: p\n    model: none\n    tm_file: x.h5\n    added_polar_inertia: 1\n    omega: 5\n" + kHub2;
     expectInputError("m.yaml", t, 11, "propellers[0].tm_file", "not used by model none");
     t = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n" + kHub2;
-    expectInputError("m.yaml", t, 11, "propellers[0].propeller_file", "no resolver", nullptr);
+    expectInputError("m.yaml", t, 11, "propellers[0].propeller_file", "the propeller file does not exist");
 }
 
 // Review: an attachment's `omega: 84.15` gave the same result as 168.3 (TM and HR): the key was accepted and
@@ -463,8 +465,9 @@ TEST(ModalFileBadInput, PropellerKeysMustFitTheModel) {
 // naming file, line and key; the same omega is accepted and recorded.
 TEST(ModalFile, AttachmentOmegaIsHonouredOrRefused) {
     const std::string head = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n";
-    const ModalModelFile a = parseModalModelText(head + "    omega: 84.15\n" + kHub2, "m.yaml", testResolver());
-    const ModalModelFile b = parseModalModelText(head + kHub2, "m.yaml", testResolver());
+    const std::string m = (fs::path(testPropellerFile()).parent_path() / "m.yaml").string();
+    const ModalModelFile a = parseModalModelText(head + "    omega: 84.15\n" + kHub2, m);
+    const ModalModelFile b = parseModalModelText(head + kHub2, m);
     const auto* ha = dynamic_cast<const HouboltReedPropeller*>(a.model.propellers.at(0).model.get());
     const auto* hb = dynamic_cast<const HouboltReedPropeller*>(b.model.propellers.at(0).model.get());
     ASSERT_NE(ha, nullptr);
@@ -487,14 +490,14 @@ TEST(ModalFile, AttachmentOmegaIsHonouredOrRefused) {
     const std::string tm = writeTm("omega.h5", "P", "SI", "minus_x");
     const std::string path = (tmpDir() / "omega.yaml").string();
     expectInputError(path, tmModel(tm, "    omega: 84.15\n"), 12, "propellers[0].omega", "cannot be re-evaluated at another rotor speed");
-    const ModalModelFile same = parseModalModelText(tmModel(tm, "    omega: 168.3\n"), path, nullptr);
+    const ModalModelFile same = parseModalModelText(tmModel(tm, "    omega: 168.3\n"), path);
     EXPECT_TRUE(std::any_of(same.propellers[0].checks.begin(), same.propellers[0].checks.end(),
                             [](const std::string& c) { return c == "omega: 168.3 rad/s = the attachment's omega"; }));
     // a derivative set holds for derivatives.omega
     const std::string d = std::string(kStructure2) + "propellers:\n  - name: d\n    model: hr_derivatives\n" +
                           "    derivatives: {radius: 1.25, omega: 168.3, Cz_theta: -0.4}\n";
     expectInputError("m.yaml", d + "    omega: 84.15\n" + kHub2, 12, "propellers[0].omega", "derivative set propellers[0].derivatives");
-    EXPECT_NO_THROW(parseModalModelText(d + "    omega: 168.3\n" + kHub2, "m.yaml", nullptr));
+    EXPECT_NO_THROW(parseModalModelText(d + "    omega: 168.3\n" + kHub2, "m.yaml"));
 }
 
 // Review audit of "accepted but without effect": the attachment keys of one propeller model given with another
@@ -540,20 +543,17 @@ TEST(ModalFileBadInput, KeysOfAnotherPropellerModelAreRefused) {
 // flutter.rho the model file does not state (its default 1.255) is an error; a stated flutter.rho is the flutter
 // density of the HR propeller, recorded in the checks.
 TEST(ModalFile, HrDensityIsStatedOrThePropellerFiles) {
-    const PropellerFileResolver isa = [](const HrFromPropellerFile&) {
-        HouboltReedParams p = testParams();
-        p.rho = 1.225;  // the propeller file's operating.rho
-        return p;
-    };
+    // the propeller file's operating.rho: 1.225
+    const std::string isa = (fs::path(testPropellerFile(tmpDir() / "isa", 1.225)).parent_path() / "m.yaml").string();
     const std::string head = std::string(kStructure2) + "propellers:\n  - name: p\n    model: hr\n    propeller_file: p.yaml\n" + kHub2;
-    expectInputError("m.yaml", head, 11, "propellers[0].propeller_file", "operating.rho = 1.225 kg/m^3 differs from flutter.rho = 1.255", isa);
-    const ModalModelFile a = parseModalModelText(head + "flutter:\n  rho: 1.225\n", "m.yaml", isa);
+    expectInputError(isa, head, 11, "propellers[0].propeller_file", "operating.rho = 1.225 kg/m^3 differs from flutter.rho = 1.255");
+    const ModalModelFile a = parseModalModelText(head + "flutter:\n  rho: 1.225\n", isa);
     const auto* ha = dynamic_cast<const HouboltReedPropeller*>(a.model.propellers.at(0).model.get());
     ASSERT_NE(ha, nullptr);
     EXPECT_EQ(ha->params().rho, 1.225);
     EXPECT_TRUE(std::any_of(a.propellers[0].checks.begin(), a.propellers[0].checks.end(),
                             [](const std::string& c) { return c == "rho: 1.225 kg/m^3 = the propeller file's operating.rho"; }));
-    const ModalModelFile b = parseModalModelText(head + "flutter:\n  rho: 0.9\n", "m.yaml", isa);
+    const ModalModelFile b = parseModalModelText(head + "flutter:\n  rho: 0.9\n", isa);
     EXPECT_EQ(dynamic_cast<const HouboltReedPropeller*>(b.model.propellers.at(0).model.get())->params().rho, 0.9);
     EXPECT_TRUE(std::any_of(b.propellers[0].checks.begin(), b.propellers[0].checks.end(), [](const std::string& c) {
         return c == "rho: flutter.rho = 0.9 kg/m^3 (the propeller file's operating.rho 1.225 kg/m^3 not used)";

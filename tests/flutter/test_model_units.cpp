@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -34,12 +35,16 @@ using whirl::schema::Type;
 
 namespace {
 
-PropellerFileResolver resolver() {
-    return [](const HrFromPropellerFile&) {
-        HouboltReedParams p = test::testBlade(RotationSense::MinusX, LiftLag::At075R);
-        p.polar_inertia = 3.597;
-        return p;
-    };
+// The folder of the fixtures' files, with p.yaml (the propeller file of the `model: hr` attachment: the test blade of
+// pylon.hpp).
+std::string fixturePath(const std::string& name) {
+    static const std::filesystem::path dir = [] {
+        const auto d = std::filesystem::temp_directory_path() / ("whirl_model_units_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(d);
+        test::writeTestPropellerFile(d / "p.yaml");
+        return d;
+    }();
+    return (dir / name).string();
 }
 
 const char* kInline = R"(kind: modal
@@ -252,8 +257,9 @@ std::string difference(const ModalModelFile& a, const ModalModelFile& b) {
     return "";
 }
 
-const std::vector<std::pair<const char*, const char*>>& fixtures() {
-    static const std::vector<std::pair<const char*, const char*>> f = {{"inline.yaml", kInline}, {"strips.yaml", kStrips}, {"dlm.yaml", kDlm}};
+const std::vector<std::pair<std::string, const char*>>& fixtures() {
+    static const std::vector<std::pair<std::string, const char*>> f = {
+        {fixturePath("inline.yaml"), kInline}, {fixturePath("strips.yaml"), kStrips}, {fixturePath("dlm.yaml"), kDlm}};
     return f;
 }
 
@@ -294,12 +300,12 @@ TEST(ModelUnits, EveryKeyWithAUnitIsReadInItsDeclaredUnitInBothSystems) {
         Rewrite si;
         si.seen_keys = &seen;
         si.occurrences = &occurrences[i];
-        base.push_back(parseModalModelText(rewritten(text, si), file, resolver()));
+        base.push_back(parseModalModelText(rewritten(text, si), file));
         Rewrite tmm;
         tmm.system = "t-mm-s";
         const std::string t = rewritten(text, tmm);
         try {
-            const ModalModelFile b = parseModalModelText(t, file, resolver());
+            const ModalModelFile b = parseModalModelText(t, file);
             EXPECT_EQ(difference(base.back(), b), "") << file << " in t-mm-s differs from SI:\n" << t;
         } catch (const Error& e) {
             ADD_FAILURE() << file << " in t-mm-s: " << e.what() << "\n" << t;
@@ -330,7 +336,7 @@ TEST(ModelUnits, EveryKeyWithAUnitIsReadInItsDeclaredUnitInBothSystems) {
             (o.key->followsUnitSystem() ? w.keep : w.scale) = o.path;
             bool changed = false;
             try {
-                changed = !difference(base[i], parseModalModelText(rewritten(text, w), file, resolver())).empty();
+                changed = !difference(base[i], parseModalModelText(rewritten(text, w), file)).empty();
             } catch (const InputError&) {
                 changed = true;  // refused (e.g. a slipstream that no longer meets a strip)
             }

@@ -42,13 +42,13 @@ HouboltReedParams testParams() {
     p.polar_inertia = kRotorInertia;
     return p;
 }
-PropellerFileResolver testResolver() {
-    return [](const HrFromPropellerFile&) { return testParams(); };
-}
 
+// A test folder; its propeller.yaml, the propeller file of the `model: hr` attachments, is a copy of the reference
+// propeller of models/2dof.yaml (so the NASTRAN pylons compare with that file).
 fs::path dirFor(const std::string& name) {
     const fs::path d = fs::temp_directory_path() / ("whirl_nastran_model_" + std::to_string(::getpid())) / name;
     fs::create_directories(d);
+    fs::copy_file(std::string(WHIRL_SOURCE_DIR) + "/models/propeller.yaml", d / "propeller.yaml", fs::copy_options::overwrite_existing);
     return d;
 }
 std::string writeText(const fs::path& p, const std::string& text) {
@@ -134,7 +134,7 @@ std::string nastranModel(const std::string& units, const std::string& modes, con
 // Expects an InputError at (file, key) whose message holds every needle.
 void expectInputError(const std::string& file, const std::string& text, const std::string& key, const std::vector<std::string>& needles) {
     try {
-        parseModalModelText(text, file, testResolver());
+        parseModalModelText(text, file);
         ADD_FAILURE() << "no exception for key " << key;
     } catch (const InputError& e) {
         EXPECT_EQ(e.file(), file) << e.what();
@@ -173,7 +173,7 @@ flutter:
   v_max: 198.8
   n_speeds: 121
 )");
-    const ModalModelFile a = loadModalModelFile(inl, testResolver()), b = loadModalModelFile(nas, testResolver());
+    const ModalModelFile a = loadModalModelFile(inl), b = loadModalModelFile(nas);
     EXPECT_EQ(b.structure_format, "nastran");
     EXPECT_EQ(joined(b.warnings), "");  // a plausible SI model: no unit warning
     EXPECT_EQ(b.structure_modes, (std::vector<int>{2, 3}));
@@ -195,7 +195,7 @@ flutter:
     }
     // the rigid-body mode kept by the selection: 3 coordinates, K_11 = 0, M from MHH
     const ModalModelFile c = parseModalModelText(nastranModel("SI", "1:3", std::string(kHrAttachment) + "    grid: 1001\n"),
-                                                 (dir / "rigid.yaml").string(), testResolver());
+                                                 (dir / "rigid.yaml").string());
     EXPECT_EQ(c.model.size(), 3);
     EXPECT_EQ(c.model.M(0, 0), 50.0);
     EXPECT_EQ(c.model.K(0, 0), 0.0);
@@ -204,7 +204,7 @@ flutter:
     NastranFiles bin = pylonSi();
     bin.op4Options.binary = true;
     bin.write(dir);
-    const ModalModelFile d = loadModalModelFile(nas, testResolver());
+    const ModalModelFile d = loadModalModelFile(nas);
     EXPECT_EQ((a.model.M - d.model.M).norm(), 0.0);
 }
 
@@ -260,10 +260,10 @@ TEST(NastranModel, TmmXAftZUpPylonEqualsTheSiFramePModel) {
     const fs::path dir = dirFor("tmm");
     pylonTmm().write(dir);
     // HR propeller: against models/2dof.yaml itself
-    const ModalModelFile si = loadModalModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/2dof.yaml", testResolver());
+    const ModalModelFile si = loadModalModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/2dof.yaml");
     const std::string nas =
         writeText(dir / "tmm.yaml", nastranModel("t-mm-s", "2:3", std::string(kHrAttachment) + "    grid: 1001\n" + kNodeAxesXAftZUp));
-    const ModalModelFile mm = loadModalModelFile(nas, testResolver());
+    const ModalModelFile mm = loadModalModelFile(nas);
     EXPECT_LT((si.model.M - mm.model.M).norm(), 1e-12 * si.model.M.norm());
     EXPECT_LT((si.model.K - mm.model.K).norm(), 1e-12 * si.model.K.norm());
     EXPECT_LT((si.model.propellers[0].phi - mm.model.propellers[0].phi).norm(), 1e-12) << mm.model.propellers[0].phi;
@@ -286,12 +286,12 @@ TEST(NastranModel, TmmXAftZUpPylonEqualsTheSiFramePModel) {
     const auto at = siText.find("    model: hr\n"), end = siText.find("    hub_modes:");
     ASSERT_NE(at, std::string::npos);
     siText.replace(at, end - at, "    model: tm\n    tm_file: tm_si.h5\n    added_polar_inertia: 3.093\n");
-    const ModalModelFile a = parseModalModelText(siText, (dir / "si_tm.yaml").string(), nullptr);
+    const ModalModelFile a = parseModalModelText(siText, (dir / "si_tm.yaml").string());
     const ModalModelFile b = parseModalModelText(
         nastranModel("t-mm-s", "2:3",
                      std::string("    model: tm\n    tm_file: tm_tmm.h5\n    tm_units: t-mm-s\n    added_polar_inertia: 3.093\n    grid: 1001\n") +
                          kNodeAxesXAftZUp),
-        (dir / "tmm_tm.yaml").string(), nullptr);
+        (dir / "tmm_tm.yaml").string());
     EXPECT_NE(std::find(b.propellers[0].checks.begin(), b.propellers[0].checks.end(),
                         "units: 't-mm-s' = tm_units, converted to SI (thesis Eq. 4.5-4.6)"),
               b.propellers[0].checks.end());
@@ -416,7 +416,7 @@ TEST(NastranModelBadInput, BrokenFiles) {
         expectInputError(file, nastranModel("SI", "2:3", hr), "structure.bdf", {file, "grids.bdf:", "unknown card format"});
         writeText(dir / "grids.bdf", bdf);
     }
-    EXPECT_NO_THROW(parseModalModelText(nastranModel("SI", "2:3", hr), file, testResolver()));
+    EXPECT_NO_THROW(parseModalModelText(nastranModel("SI", "2:3", hr), file));
 }
 
 // ---- the punch eigenvalues against KHH / MHH (issue 7) ----
@@ -449,7 +449,7 @@ TEST(NastranModelBadInput, PunchEigenvaluesMustMatchKhhOverMhh) {
     f.eigenvalues[1] *= 1.0 + 5e-5;
     f.eigenvalues[0] = -2.5e-3;  // K_11 = 0: |0 - (-2.5e-3)| < (2 pi 0.01)^2 = 3.9e-3
     std::tie(file, text) = load("eig_within", f, "1:3");
-    EXPECT_NO_THROW(parseModalModelText(text, file, testResolver()));
+    EXPECT_NO_THROW(parseModalModelText(text, file));
     f.eigenvalues[0] = -5e-3;  // beyond the rigid-body floor
     std::tie(file, text) = load("eig_rigid", f, "1:3");
     expectInputError(file, text, "structure.op4", {"mode 1 has KHH_jj / MHH_jj = 0 / 50 = 0"});
@@ -457,7 +457,7 @@ TEST(NastranModelBadInput, PunchEigenvaluesMustMatchKhhOverMhh) {
     f = pylonSi();
     f.eigenvalues[0] = 7.0;
     std::tie(file, text) = load("eig_unselected", f, "2:3");
-    EXPECT_NO_THROW(parseModalModelText(text, file, testResolver()));
+    EXPECT_NO_THROW(parseModalModelText(text, file));
 }
 
 // ---- plausibility warnings for the declared units (issue 11c) ----
@@ -505,8 +505,7 @@ std::vector<std::string> warningsOf(const std::string& name, const NastranFiles&
                                     const std::string& modes = "7:8") {
     const fs::path dir = dirFor(name);
     files.write(dir);
-    return parseModalModelText(nastranModel(units, modes, std::string(kHrAttachment) + "    grid: 1001\n"), (dir / "m.yaml").string(),
-                               testResolver())
+    return parseModalModelText(nastranModel(units, modes, std::string(kHrAttachment) + "    grid: 1001\n"), (dir / "m.yaml").string())
         .warnings;
 }
 bool hasWarning(const std::vector<std::string>& w, const std::vector<std::string>& needles) {

@@ -126,9 +126,9 @@ TEST(SteadyLoads, ModelFileAddsTheTermFromTheTmTrim) {
         const double s = std::string(sense) == "minus_x" ? -1.0 : 1.0;
         const std::string tmf = write(std::string("trim_") + sense + ".h5", sampleTm(true, sense));
         const std::string file = (dir() / "m.yaml").string();
-        const ModalModelFile off = parseModalModelText(model(tmf, ""), file, nullptr);
-        const ModalModelFile on = parseModalModelText(model(tmf, "    steady_loads: gimbal_pitch_yaw\n"), file, nullptr);
-        const ModalModelFile rv = parseModalModelText(model(tmf, "    steady_loads: rotation_vector\n"), file, nullptr);
+        const ModalModelFile off = parseModalModelText(model(tmf, ""), file);
+        const ModalModelFile on = parseModalModelText(model(tmf, "    steady_loads: gimbal_pitch_yaw\n"), file);
+        const ModalModelFile rv = parseModalModelText(model(tmf, "    steady_loads: rotation_vector\n"), file);
         for (double V : {50.0, 100.0, 120.0, 140.0}) {
             const double torque = V <= 100.0 ? 2900.0 * V / 100.0 : 2900.0 + (3100.0 - 2900.0) * (V - 100.0) / 40.0;
             const double M0x = -s * torque;
@@ -152,7 +152,7 @@ TEST(SteadyLoads, MissingTrimOrWrongModelIsAnInputError) {
     const std::string nanf = write("nan_trim.h5", nan);
     expectInputError(model(nanf, "    steady_loads: gimbal_pitch_yaw\n"), "propellers[0].steady_loads", "no trim torque at V = 140");
     // the thesis' method (none) needs no trim
-    EXPECT_NO_THROW(parseModalModelText(model(bare, "    steady_loads: none\n"), (dir() / "m.yaml").string(), nullptr));
+    EXPECT_NO_THROW(parseModalModelText(model(bare, "    steady_loads: none\n"), (dir() / "m.yaml").string()));
     const std::string none =
         "kind: modal\nname: t\nstructure:\n  n_modes: 2\n  mass: [[34.82, 0], [0, 34.82]]\n  stiffness: [[1.37e5, 0], [0, 1.66e5]]\n"
         "propellers:\n  - name: g\n    model: none\n    added_polar_inertia: 3.093\n    omega: 168.3\n    steady_loads: rotation_vector\n"

@@ -61,7 +61,7 @@ bool hasCheck(const PropellerInfo& p, const std::string& prefix) {
 
 TEST(TmChecks, AcceptedTmRecordsEveryCheck) {
     const std::string good = write("good.h5", sampleTm());
-    const ModalModelFile f = parseModalModelText(model(good, "    rotation: minus_x\n"), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile f = parseModalModelText(model(good, "    rotation: minus_x\n"), (dir() / "m.yaml").string());
     const PropellerInfo& p = f.propellers.at(0);
     for (const char* c : {"frame: 'P' = tm_frame", "units: 'SI' = tm_units", "rotation: 'minus_x' = the attachment's rotation",
                           "mass_removed: true (structure_carries_propeller_mass: true)", "rho_kg_m3: 1.255 = flutter.rho",
@@ -78,7 +78,7 @@ TEST(TmChecks, PropellerMassAgainstTheStructure) {
                      {"still contains the propeller mass (mass_removed = 0)", "structure_carries_propeller_mass: true", "with_mass.h5"});
     expectInputError(model(nm, "    structure_carries_propeller_mass: false\n"), "propellers[0].tm_file",
                      {"propeller mass was removed (mass_removed = 1)", "structure_carries_propeller_mass: false"});
-    const ModalModelFile f = parseModalModelText(model(wm, "    structure_carries_propeller_mass: false\n"), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile f = parseModalModelText(model(wm, "    structure_carries_propeller_mass: false\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(f.propellers[0], "mass_removed: false (structure_carries_propeller_mass: false)"));
     // the key belongs to TM attachments only
     expectInputError(nonTmAttachment("    structure_carries_propeller_mass: false\n"), "propellers[0].structure_carries_propeller_mass",
@@ -92,8 +92,8 @@ TEST(TmChecks, AirDensityOfTheTmAndTheRun) {
     // within 1e-9 relative: accepted; beyond with the opt-in key: accepted, recorded and warned
     tm::TransferMatrixSet t = sampleTm();
     t.rho = 1.255 * (1 + 5e-10);
-    EXPECT_NO_THROW(parseModalModelText(model(write("rho_close.h5", t), ""), (dir() / "m.yaml").string(), nullptr));
-    const ModalModelFile f = parseModalModelText(model(good, "    allow_rho_mismatch: true\n", 1.225), (dir() / "m.yaml").string(), nullptr);
+    EXPECT_NO_THROW(parseModalModelText(model(write("rho_close.h5", t), ""), (dir() / "m.yaml").string()));
+    const ModalModelFile f = parseModalModelText(model(good, "    allow_rho_mismatch: true\n", 1.225), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(f.propellers[0], "rho_kg_m3: 1.255 differs from flutter.rho 1.225 (allow_rho_mismatch: true)"));
     ASSERT_EQ(f.propellers[0].input_warnings.size(), 1u);
 }
@@ -104,7 +104,7 @@ TEST(TmChecks, RotationFrameAndUnitsAgainstTheAttachment) {
     expectInputError(model(minus, "    rotation: plus_x\n"), "propellers[0].rotation", {"rotation sense is 'minus_x'"});
     tm::flipRotationSense(t);  // the common op: the file now rotates plus_x and matches
     const std::string plus = write("plus.h5", t);
-    const ModalModelFile f = parseModalModelText(model(plus, "    rotation: plus_x\n"), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile f = parseModalModelText(model(plus, "    rotation: plus_x\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(f.propellers[0], "rotation: 'plus_x' = the attachment's rotation"));
     tm::TransferMatrixSet r = sampleTm();
     tm::turnXY180(r);
@@ -120,7 +120,7 @@ TEST(TmChecks, LoaderMaskAndUnitsAreTheCommonOps) {
     tm::convertUnits(t, "t-mm-s");
     tm::applyMask(ref, 3);
     const ModalModelFile f =
-        parseModalModelText(model(write("tmm_mask.h5", t), "    tm_units: t-mm-s\n    mask: mask3\n"), (dir() / "m.yaml").string(), nullptr);
+        parseModalModelText(model(write("tmm_mask.h5", t), "    tm_units: t-mm-s\n    mask: mask3\n"), (dir() / "m.yaml").string());
     const Mat6c H = f.propellers[0].aero_model->H(142.0, 2.0 * kPi * 15.0);
     for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) EXPECT_NEAR(std::abs(H(i, j) - ref.at(1, 1, i, j)), 0.0, 1e-12 * (1 + std::abs(ref.at(1, 1, i, j))));
@@ -155,9 +155,9 @@ TEST(TmChecks, MirroredCounterRotatingPropellerFromTheSameTm) {
     const std::string plus = write("hr_plus.h5", flipped);
 
     const std::string m = (dir() / "m.yaml").string();
-    const ModalModelFile a = parseModalModelText(model(minus, ""), m, nullptr);
-    const ModalModelFile b = parseModalModelText(model(minus, "    rotation: plus_x\n    mirror: true\n"), m, nullptr);
-    const ModalModelFile c = parseModalModelText(model(plus, "    rotation: plus_x\n"), m, nullptr);
+    const ModalModelFile a = parseModalModelText(model(minus, ""), m);
+    const ModalModelFile b = parseModalModelText(model(minus, "    rotation: plus_x\n    mirror: true\n"), m);
+    const ModalModelFile c = parseModalModelText(model(plus, "    rotation: plus_x\n"), m);
     EXPECT_TRUE(hasCheck(b.propellers[0], "rotation: 'minus_x' of the TM file mirrored to the attachment's 'plus_x' (mirror: true"));
     for (double v : {75.0, 140.0})
         for (double w : {30.0, 70.0}) {
@@ -225,12 +225,12 @@ TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
     const std::string f = write("unconverged_trim.h5", t);
     expectInputError(model(f, ""), "propellers[0].tm_file",
                      {"trim did not converge at V = 142 m/s", "trim/converged = 0", "accept_unconverged_trim: true", "unconverged_trim.h5"});
-    const ModalModelFile ok = parseModalModelText(model(f, "    accept_unconverged_trim: true\n"), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile ok = parseModalModelText(model(f, "    accept_unconverged_trim: true\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(ok.propellers[0], "trim/converged: 0 at V = 142 m/s (accept_unconverged_trim: true)"));
     ASSERT_EQ(ok.propellers[0].input_warnings.size(), 1u);
     EXPECT_NE(ok.propellers[0].input_warnings[0].find("did not converge"), std::string::npos);
     t.trim_converged = {1.0, 1.0};
-    const ModalModelFile conv = parseModalModelText(model(write("converged_trim.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile conv = parseModalModelText(model(write("converged_trim.h5", t), ""), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(conv.propellers[0], "trim/converged: 1 at every speed"));
     // the key belongs to TM attachments only
     expectInputError(nonTmAttachment("    accept_unconverged_trim: true\n"), "propellers[0].accept_unconverged_trim", {"used only with model tm"});
@@ -244,17 +244,17 @@ TEST(TmChecks, VacuumTmInARunInAir) {
     const std::string f = write("vacuum.h5", t);
     EXPECT_EQ(tm::readTmFile(f).rho, 0.0);
     expectInputError(model(f, ""), "propellers[0].tm_file", {"identified at rho = 0 kg/m^3", "allow_rho_mismatch"});
-    const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(ok.propellers[0], "rho_kg_m3: 0 differs from flutter.rho 1.255 (allow_rho_mismatch: true)"));
 }
 
-// The identification's warnings about its inputs (operations prefixed tm::kInputWarning, sim/plausibility.hpp) are
+// The identification's warnings about its inputs (operations prefixed tm::kInputWarning, propeller/plausibility.hpp) are
 // repeated among the attachment's input warnings (flutter.json), naming the TM file.
 TEST(TmChecks, InputWarningsOfTheIdentificationAreRepeated) {
     tm::TransferMatrixSet t = sampleTm();
     t.operations = {"identify rigid windmill V 28.4..142 m/s (2 speeds)",
                     std::string(tm::kInputWarning) + "p.yaml: key 'propeller.omega': the helical tip Mach number is 5.93"};
-    const ModalModelFile f = parseModalModelText(model(write("warned.h5", t), ""), (dir() / "m.yaml").string(), nullptr);
+    const ModalModelFile f = parseModalModelText(model(write("warned.h5", t), ""), (dir() / "m.yaml").string());
     ASSERT_EQ(f.propellers[0].input_warnings.size(), 1u);
     EXPECT_NE(f.propellers[0].input_warnings[0].find("warned.h5: input warning: p.yaml: key 'propeller.omega'"), std::string::npos)
         << f.propellers[0].input_warnings[0];

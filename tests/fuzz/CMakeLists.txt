@@ -19,7 +19,7 @@ if(WHIRL_FUZZ)
     set(WHIRL_FUZZ_TARGETS ${WHIRL_FUZZ_TARGETS} ${name} PARENT_SCOPE)
   endfunction()
 
-  whirl_add_fuzz(fuzz_propeller_file fuzz_propeller_file.cpp whirl_sim)
+  whirl_add_fuzz(fuzz_propeller_file fuzz_propeller_file.cpp whirl_propeller whirl_sim)
   whirl_add_fuzz(fuzz_modal_file fuzz_modal_file.cpp whirl_flutter)
   whirl_add_fuzz(fuzz_csv_matrix fuzz_csv_matrix.cpp whirl_flutter)
   whirl_add_fuzz(fuzz_tm_file fuzz_tm_file.cpp whirl_common)

@@ -106,7 +106,7 @@ FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tole
     return c;
 }
 
-FrequencyDomainResult pylonFrequencyDomain(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
+FrequencyDomainResult pylonFrequencyDomain(const propeller::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                            const std::vector<identify::PointTM>& tms,
                                            const std::vector<sim::PylonMassProperties>& mass, bool method_pk,
                                            const std::string& steady_loads) {
@@ -193,7 +193,7 @@ FrequencyDomainResult pylonFrequencyDomain(const sim::PropellerDefinition& prop,
     return out;
 }
 
-PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
+PylonValidationResult validatePylon(const propeller::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                     const std::vector<double>& speeds, const PylonValidationSettings& s,
                                     const std::function<void(std::size_t, std::size_t)>& progress) {
     if (speeds.empty()) throw Error("validatePylon: no speeds");

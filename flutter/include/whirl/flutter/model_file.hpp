@@ -1,9 +1,9 @@
 // Modal model files (`kind: modal`, YAML): the structural model of the flutter equation, its propeller
 // attachments and optional airframe aerodynamics, declared with the schema layer (docs/model-files.md).
 //
-// flutter/ never links sim/ (SPEC §2): a propeller model file (`model: hr` with `propeller_file`) is read
-// by a resolver callback that the caller supplies (the `whirl` program uses sim::loadPropeller; tests
-// supply their own). Everything else (CSV/HDF5 matrices, TM files, derivative sets) is read here.
+// flutter/ never links sim/ (SPEC §2): a propeller model file (`model: hr` with `propeller_file`) is read with
+// whirl_propeller (hrParamsFromPropellerFile, whirl/flutter/hr_propeller_file.hpp), like everything else (CSV/HDF5
+// matrices, TM files, derivative sets) here.
 //
 // NASTRAN structures (`structure.format: nastran`, issue 10 §1; flutter/src/nastran_structure.cpp, read with
 // whirl_nastran): MHH, KHH, optional BHH and K4HH from the OP4 file (square over all modes of the punch file,
@@ -28,24 +28,10 @@
 #include "whirl/flutter/solver.hpp"
 #include "whirl/schema.hpp"
 
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace whirl::flutter {
-
-// What the resolver is asked for: the propeller file (path resolved relative to the model file) and
-// where it was named (for error messages).
-struct HrFromPropellerFile {
-    std::string path;        // resolved path of the propeller file
-    std::string model_file;  // the modal model file naming it
-    int line = 0;            // line of the `propeller_file` key
-    std::string key;         // e.g. "propellers[0].propeller_file"
-};
-// Returns the blade geometry and rotor data of the propeller file as HR parameters (n_blades, radius,
-// stations r/chord, omega_rot, sense, lift_slope, polar_inertia of the modelled rotating parts); the
-// loader sets rho and lift_lag from the model file. Throws whirl::InputError / whirl::Error.
-using PropellerFileResolver = std::function<HouboltReedParams(const HrFromPropellerFile&)>;
 
 // One propeller attachment as read (for reports and checks).
 struct PropellerInfo {
@@ -92,10 +78,10 @@ struct ModalModelFile {
 const schema::Schema& modalFileSchema();
 std::vector<const schema::Schema*> flutterFileSchemas();  // for `whirl schema` / docs/model-files.md
 
-// Parse and validate; every error names file, line and key (whirl::InputError). `resolver` may be empty
-// when the file has no `model: hr` propeller.
-ModalModelFile loadModalModelFile(const std::string& path, const PropellerFileResolver& resolver);
-ModalModelFile parseModalModelText(const std::string& text, const std::string& path, const PropellerFileResolver& resolver);
+// Parse and validate; every error names file, line and key (whirl::InputError), a missing propeller file the
+// model file, line and key of its `propeller_file`. Paths in the file are relative to `path`.
+ModalModelFile loadModalModelFile(const std::string& path);
+ModalModelFile parseModalModelText(const std::string& text, const std::string& path);
 
 // Checks a speed list against the model (TM speed ranges without v_extrapolation, V > 0 with airframe
 // aerodynamics); throws whirl::InputError naming the model file, the propeller's line and key.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "whirl/propeller/description.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 #include "whirl/sim/trim.hpp"
 
@@ -146,7 +147,7 @@ double tmColumnDeviation(const std::vector<std::complex<double>>& H, const std::
                          const std::vector<double>& freq, int j, double f_max = INFINITY);
 
 // Identify at speed v and blade pitch pitch_075 (rad; the caller trims first when a trim law is used).
-PointTM identifyPoint(const sim::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075);
+PointTM identifyPoint(const propeller::PropellerDefinition& prop, const IdentifySettings& set, double v, double pitch_075);
 
 // The frequencies of a point's TM: the FFT bins f_k = k / (N dt) <= f_max of the pulse record (both methods).
 std::vector<double> tmFrequencies(const PulseSettings& ps);

@@ -25,7 +25,7 @@ using tm::turnXY180;
 // embedded model (with its k_scale / m_scale) at each speed's own trim pitch (trim/pitch_075; the model's nominal
 // pitch where none is recorded). Of the diagonal mass matrix about the hub (thesis Eq. 4.2) the mass does not depend
 // on the pitch; the polar and transverse inertia do, through each section's second-moment tensor turned by its blade
-// angle (sim::propellerMassProperties; on the reference blade Ip and It change by 0.16 % between 20 and 50 deg). `who`
+// angle (propeller::propellerMassProperties; on the reference blade Ip and It change by 0.16 % between 20 and 50 deg). `who`
 // names the file in errors.
 struct PropellerMassPerSpeed {
     std::vector<double> m, Ip, It;  // nV values each

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "whirl/identify/identify.hpp"
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/description.hpp"
 #include "whirl/tm_file.hpp"
 
 namespace whirl::identify {
@@ -27,7 +27,7 @@ inline constexpr int kNumericsVersion = 1;
 struct ConfigSpec {
     std::string name;             // file stem of the TM file in a sweep
     std::string model_file;       // provenance
-    sim::PropellerDefinition prop;  // k_scale / m_scale applied
+    propeller::PropellerDefinition prop;  // k_scale / m_scale applied
     IdentifySettings set;         // blade model, pulse, rho, accuracy (set.linearity is ignored: see linearity)
     std::string trim;             // windmill | power | tq; empty: fixed pitch
     double pitch_075 = 0;         // rad, fixed pitch when trim is empty
@@ -66,7 +66,7 @@ PointTM identifyConfigPoint(const ConfigSpec& c, std::size_t iv);
 
 // The TM set of the configuration from its points (points[i] at c.v[i]), with every attribute and the
 // provenance filled (frame P, SI, not mass-removed); the plausibility warnings of the propeller at the configuration's
-// speeds (sim/plausibility.hpp) are recorded in its operations, each prefixed with kInputWarning.
+// speeds (propeller/plausibility.hpp) are recorded in its operations, each prefixed with kInputWarning.
 tm::TransferMatrixSet assembleTmSet(const ConfigSpec& c, const std::vector<PointTM>& points);
 
 // Speeds of one configuration's single-speed TM sets (same frequencies, model, units) joined into one set, in

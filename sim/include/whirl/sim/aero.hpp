@@ -4,7 +4,7 @@
 // frame-agnostic: every vector is given in one common frame.
 #pragma once
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/reference_description.hpp"
 
 namespace whirl::sim {
 

@@ -21,16 +21,16 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/eigen.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
 namespace whirl::sim {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using propeller::Matrix6d;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
 
-Matrix6d toEigen(const Mat6& m);
-Mat6 fromEigen(const Matrix6d& m);
-Eigen::Matrix3d toEigen(const Mat3& m);
+using propeller::fromEigen;
+using propeller::toEigen;
 
 class BeamModel {
 public:

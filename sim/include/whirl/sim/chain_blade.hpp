@@ -28,7 +28,7 @@
 //    the blade's damping_ratio, as the FE/modal blade (beam_fe.hpp applies damping_ratio to each real
 //    mode of K(Omega), M). It acts on relative joint rates only, so it is internal to the blade and valid
 //    with free hub motion.
-//  * Aerodynamic strips (aeroStrips of blade.hpp) are attached to the segment containing their radius;
+//  * Aerodynamic strips (aeroStrips of blade_mesh.hpp) are attached to the segment containing their radius;
 //    their section axes are those of the strip's own blade angle, fixed in that segment. With
 //    N = n_strips (12 and 12 by default) every strip sits at its segment's midpoint, whose rotation is the
 //    beam's rotation there; N = 2 n_strips puts strips on segment boundaries (an O(h) twist error there).
@@ -44,7 +44,7 @@
 #include <array>
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
 namespace whirl::sim {

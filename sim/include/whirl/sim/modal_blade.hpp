@@ -13,7 +13,7 @@
 
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/blade_mesh.hpp"
 
 namespace whirl::sim {
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/reference_description.hpp"
 
 namespace whirl::sim {
 

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/sim/reference_description.hpp"
 #include "whirl/sim/modal_fit.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "whirl/identify/identify.hpp"
+#include "whirl/propeller/description.hpp"
 #include "whirl/sim/pylon_sim.hpp"
 
 namespace whirl::validate {
@@ -87,7 +88,7 @@ struct FlutterSpeedCheck {
 FlutterSpeedCheck checkFlutterSpeeds(const PylonValidationResult& r, double tolerance);
 
 // Speeds strictly increasing. progress(done, total) after each speed (any thread; may be empty).
-PylonValidationResult validatePylon(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
+PylonValidationResult validatePylon(const propeller::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                     const std::vector<double>& speeds, const PylonValidationSettings& s,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
@@ -100,7 +101,7 @@ struct FrequencyDomainResult {
     std::vector<std::vector<ModeComparison>> modes;
     double vf_solver = 0, f_flutter_solver = 0;
 };
-FrequencyDomainResult pylonFrequencyDomain(const sim::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
+FrequencyDomainResult pylonFrequencyDomain(const propeller::PropellerDefinition& prop, const sim::PylonDefinition& pylon,
                                            const std::vector<identify::PointTM>& tms,
                                            const std::vector<sim::PylonMassProperties>& mass, bool method_pk = false,
                                            const std::string& steady_loads = "gimbal_pitch_yaw");

@@ -1,11 +1,11 @@
-#include "whirl/sim/plausibility.hpp"
+#include "whirl/propeller/plausibility.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-namespace whirl::sim {
+namespace whirl::propeller {
 
 double helicalTipMach(const PropellerDefinition& p, double v_m_s) {
     return std::hypot(v_m_s, p.omega * p.tipRadius()) / PlausibilityLimits::kSpeedOfSound_m_s;
@@ -32,4 +32,4 @@ std::vector<std::string> plausibilityWarnings(const PropellerDefinition& p, cons
     return out;
 }
 
-}  // namespace whirl::sim
+}  // namespace whirl::propeller

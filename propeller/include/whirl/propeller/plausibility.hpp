@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "whirl/sim/blade.hpp"
+#include "whirl/propeller/description.hpp"
 
-namespace whirl::sim {
+namespace whirl::propeller {
 
 struct PlausibilityLimits {
     // Speed of sound of the tip Mach number: sea level, ISA (the model files give no temperature or speed of sound;
@@ -34,4 +34,4 @@ double helicalTipMach(const PropellerDefinition& p, double v_m_s);
 // speed above kMaxTipMach.
 std::vector<std::string> plausibilityWarnings(const PropellerDefinition& p, const std::vector<double>& v_m_s);
 
-}  // namespace whirl::sim
+}  // namespace whirl::propeller

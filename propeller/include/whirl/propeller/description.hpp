@@ -1,9 +1,10 @@
-// Blade and propeller description (the reference description, as read from a model file) and its
-// discretisation into Timoshenko beam elements and aerodynamic strips. Plain C++ types only (no Eigen,
-// no Simbody) so that any translation unit may include this header.
+// Blade and propeller reference description (as read from a model file): stations, section properties and
+// their linear interpolation, hub, aerodynamic and operating settings. Plain C++ types only (no Eigen, no
+// Simbody) so that any translation unit may include this header. The discretisation of the blade for the
+// simulation (beam elements, aerodynamic strips) is whirl_sim's (whirl/sim/blade_mesh.hpp).
 //
 // Frames (see whirl/conventions.hpp): section properties are given in the section frame S about the
-// pitch axis; the discretised elements are expressed in the blade frame B.
+// pitch axis; whirl/propeller/section_frame.hpp turns them into the blade frame B.
 #pragma once
 
 #include <array>
@@ -13,9 +14,8 @@
 
 #include "whirl/conventions.hpp"
 #include "whirl/fields.hpp"
-#include "whirl/schema.hpp"
 
-namespace whirl::sim {
+namespace whirl::propeller {
 
 using Mat3 = std::array<std::array<double, 3>, 3>;
 using Mat6 = std::array<std::array<double, 6>, 6>;
@@ -160,64 +160,4 @@ struct PropellerDefinition {
     double collectiveFor(double pitch_075) const { return pitch_075 - blade.twistAt(0.75 * tipRadius()); }
 };
 
-// A model file: a propeller (kind: propeller) or a standalone blade (kind: blade).
-struct ModelFile {
-    std::string kind;  // "propeller" | "blade"
-    std::string name, description;
-    std::optional<PropellerDefinition> propeller;
-    BladeDefinition blade;
-};
-
-// The schemas of the model files (declared once; docs/model-files.md is generated from them).
-const schema::Schema& propellerFileSchema();
-const schema::Schema& bladeFileSchema();
-std::vector<const schema::Schema*> modelFileSchemas();
-
-// Read `kind:` and parse the file with its schema; semantic checks (stations increasing, stiffness
-// positive, ...) throw whirl::InputError naming file, line and key.
-ModelFile loadModelFile(const std::string& path);
-ModelFile parseModelText(const std::string& text, const std::string& filename);  // same, from a text
-PropellerDefinition loadPropeller(const std::string& path);  // error if the file is not a propeller
-BladeDefinition parseBlade(const schema::Record& blade);
-
-// ---------------------------------------------------------------------------------------------
-// Discretisation (kept separate from the reference description and logged by `whirl describe`).
-// ---------------------------------------------------------------------------------------------
-struct BeamElementData {
-    double x1 = 0, x2 = 0;  // radial positions of the element's nodes (m, from the rotation axis)
-    double beta = 0;        // blade angle at the element midpoint (collective + twist), rad
-    Mat6 stiffness_B{};     // section stiffness at the midpoint, in B, about the pitch axis (scaled)
-    SectionMass mass_B;     // section mass at the midpoint, in B, about the pitch axis (scaled)
-};
-struct BladeMesh {
-    std::vector<double> node_r;             // n_elements + 1 node radii
-    std::vector<double> node_beta;          // blade angle at each node (rad)
-    std::vector<BeamElementData> elements;
-};
-BladeMesh discretiseBlade(const BladeDefinition& blade, double collective);
-
-struct AeroStrip {
-    double r = 0, width = 0, chord = 0, twist = 0;
-    double ac_offset = 0;  // chordwise position of the quarter chord relative to the pitch axis (+ to LE), m
-};
-std::vector<AeroStrip> aeroStrips(const BladeDefinition& blade, int n_strips);
-
-// Mass properties of one blade from the reference description (exact integral of the linearly
-// interpolated sections), about the hub centre, in B.
-struct BladeMassProperties {
-    double mass = 0;           // kg
-    double first_moment = 0;   // kg m (radial), = mass * cg radius
-    Mat3 inertia_B{};          // kg m^2 about the hub centre, in B
-};
-BladeMassProperties bladeMassProperties(const BladeDefinition& blade, double collective);
-
-// Propeller (all blades + hub) mass and inertia about the hub centre in P.
-struct PropellerMassProperties {
-    double blade_mass = 0, total_mass = 0;
-    double blades_polar = 0, blades_transverse = 0;  // all blades, about x_P and about y_P
-    Mat3 inertia_P{};                                // blades + hub, in P
-    double polar_compensation = 0;  // added to the hub to keep the polar inertia under m_scale
-};
-PropellerMassProperties propellerMassProperties(const PropellerDefinition& prop, double collective);
-
-}  // namespace whirl::sim
+}  // namespace whirl::propeller
