@@ -16,6 +16,9 @@ function(whirl_add_test name lib)
 endfunction()
 
 whirl_add_test(test_common whirl_common test_schema.cpp test_io.cpp)
+# whirl_propeller alone (no Simbody): the reference description, mass properties, plausibility, Houbolt-Reed inputs
+whirl_add_test(test_propeller whirl_propeller test_propeller_file.cpp)
+target_link_libraries(test_propeller PRIVATE fmt::fmt)
 whirl_add_test(test_beam whirl_sim test_beam_statics.cpp test_beam_frequencies.cpp test_rotating_beam.cpp test_propeller_model.cpp)
 whirl_add_test(test_sim whirl_sim test_propeller_sim.cpp test_trim.cpp test_unsteady_lift.cpp test_bem_inflow.cpp)
 whirl_add_test(test_chain whirl_sim TIMEOUT 600 test_chain_blade.cpp)

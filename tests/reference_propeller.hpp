@@ -1,20 +1,16 @@
-// Shared by the propeller tests: the reference propeller and its rigid mass properties as discretised.
+// Shared by the propeller tests: the reference propeller (reference_propeller_file.hpp) and its rigid mass properties
+// as discretised.
 #pragma once
 
 #include <cmath>
 
 #include <Eigen/Dense>
 
-#include "whirl/propeller/model_file.hpp"
+#include "reference_propeller_file.hpp"
 #include "whirl/sim/modal_blade.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
 namespace whirl::test {
-
-inline const propeller::PropellerDefinition& referencePropeller() {
-    static const propeller::PropellerDefinition p = propeller::loadPropeller(WHIRL_SOURCE_DIR "/models/propeller.yaml");
-    return p;
-}
 
 // Modal blades (3 modes) in vacuum at the nominal 40 deg pitch: the setting of the FE consistency checks.
 inline sim::SimSettings modalInVacuum() {
@@ -48,16 +44,6 @@ inline RigidProps rigidProps(const propeller::PropellerDefinition& p, double pit
     }
     r.m = p.n_blades * d.mass;
     return r;
-}
-
-// A station quantity get(station) linearly interpolated at radius r (held beyond the tip): the tests' own
-// reading of the model's stations, independent of BladeDefinition's accessors.
-template <class Get>
-double stationLinear(const whirl::propeller::PropellerDefinition& p, double r, Get get) {
-    const auto& st = p.blade.stations;
-    for (std::size_t i = 0; i + 1 < st.size(); ++i)
-        if (r <= st[i + 1].r) return get(st[i]) + (r - st[i].r) / (st[i + 1].r - st[i].r) * (get(st[i + 1]) - get(st[i]));
-    return get(st.back());
 }
 
 }  // namespace whirl::test
