@@ -53,6 +53,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(common)
+add_subdirectory(tm)
 add_subdirectory(sim)
 add_subdirectory(identify)
 add_subdirectory(flutter)

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "mpi.hpp"
 #include "nastran_export.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
@@ -104,7 +105,7 @@ std::string matText(const Mat6d& A) {
 // ---- whirl hr ----
 // `whirl hr --nastran`: K, D + G per airspeed as DMIG (nastran_export.hpp). The matrices are packed as a TM set
 // with H(omega = 0) = K and H(omega = 1) = K + i (D + G) so that the export's unit and axes operations are the
-// TM ones (tm_ops.hpp); they are linear, so K and D + G come back unchanged in form.
+// TM ones (whirl/tm/ops.hpp); they are linear, so K and D + G come back unchanged in form.
 void exportHrNastran(const std::string& file, const HouboltReedPropeller& hr, const std::vector<double>& speeds, LiftLag lag,
                      const NastranExportOptions& o) {
     tm::TransferMatrixSet t;

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "nastran_export.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
@@ -22,10 +23,11 @@
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
+#include "whirl/record.hpp"
 #include "whirl/sim/plausibility.hpp"
 #include "whirl/sim/trim.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
 
 namespace whirl::app {
 namespace {

@@ -18,6 +18,7 @@
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
+#include "whirl/schema_doc.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/blade.hpp"
 

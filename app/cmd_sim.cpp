@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"

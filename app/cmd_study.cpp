@@ -34,13 +34,14 @@
 #include "mpi.hpp"
 #include "study.hpp"
 #include "whirl/airframe/export.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/sweep.hpp"
 #include "whirl/identify/tm_ops.hpp"
 #include "whirl/io.hpp"
-#include "whirl/schema.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/yaml_text.hpp"
+#include "whirl/tm/file.hpp"
 
 namespace whirl::app {
 namespace {
@@ -269,11 +270,7 @@ void writeModel(const Study& st, const std::string& path, const std::string& tm_
     YAML::Node props = n["propellers"];
     if (!props || !props.IsSequence() || props.size() < 1)
         throw InputError(st.structure_file, 0, "propellers", "the structure file of a study needs a propeller attachment");
-    const std::string base = fs::path(st.structure_file).parent_path().string();
-    auto resolved = [&](const YAML::Node& v) {
-        const fs::path q(v.as<std::string>());
-        return q.is_absolute() ? q.string() : (fs::path(base) / q).lexically_normal().string();
-    };
+    auto resolved = [&](const YAML::Node& v) { return schema::resolvePath(st.structure_file, v.as<std::string>()); };
     const std::string study_prop = fs::weakly_canonical(st.propeller_file).string();
     const std::string study_rotation = whirl::toString(sim::loadPropeller(st.propeller_file).rotation);
     std::vector<std::string> with_tm, own;

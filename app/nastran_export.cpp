@@ -18,7 +18,8 @@
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/nastran/dmig.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/ops.hpp"
+#include "whirl/tm/units.hpp"
 
 namespace whirl::app {
 namespace {

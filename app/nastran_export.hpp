@@ -11,7 +11,7 @@
 // so that (K + KP) + i omega (B + BP) = K - H at omega_n. A Houbolt-Reed propeller (H = K_HR + i omega (D + G),
 // frequency-independent K_HR, D, G) gives one pair KP = -K_HR, BP = -(D + G) per airspeed, exact at every
 // frequency. Rows and columns are (grid, component 1..6) = DOFs [x, y, z, phi, theta, psi] after the unit
-// and axes operations (common/include/whirl/tm_ops.hpp: the one unit table and the frame turns).
+// and axes operations (whirl/tm/units.hpp, the one unit table, and whirl/tm/ops.hpp, the frame turns).
 #pragma once
 
 #include <string>
@@ -19,7 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 namespace whirl::app {
 
@@ -49,7 +49,7 @@ void applyNastranExportFrame(tm::TransferMatrixSet& t, const NastranExportOption
 struct ExportSource {
     std::string kind;                 // "TM file" or "Houbolt-Reed propeller"
     std::string file;                 // the input file as given
-    std::string file_hash;            // FNV-1a of the file's bytes (whirl/io.hpp hashText)
+    std::string file_hash;            // FNV-1a of the file's bytes (whirl/checksum.hpp hashText)
     std::vector<std::string> notes;   // further lines (TM checksum, rho, ...)
     std::string producer;             // "whirl tm export --nastran" / "whirl hr --nastran"
 };

@@ -10,13 +10,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/dlm/model_input.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
+#include "whirl/record.hpp"
 #include "whirl/sim/blade.hpp"
 #include "whirl/sim/trim.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::app {
 
@@ -209,11 +212,6 @@ bool validName(const std::string& n) {
     return true;
 }
 
-std::string resolve(const std::string& file, const std::string& p) {
-    const fs::path q(p);
-    return q.is_absolute() ? p : (fs::path(file).parent_path() / q).lexically_normal().string();
-}
-
 std::vector<double> rangeSpeeds(const Record& r, double v_dive) {
     const double a = r.real("from"), b = r.real("to"), st = r.real("step");
     if (b < a) r.fail("to", "must be >= from", fmt::format("{:g}", b));
@@ -279,11 +277,11 @@ Study loadStudy(const std::string& path) {
     st.hash = hashText(st.text);
     st.name = r.text("name");
     st.description = r.text("description");
-    st.propeller_file = resolve(path, r.text("propeller_file"));
+    st.propeller_file = schema::resolvePath(path, r.text("propeller_file"));
     if (!fs::exists(st.propeller_file)) r.fail("propeller_file", "the file does not exist", st.propeller_file);
     sim::PropellerDefinition prop = sim::loadPropeller(st.propeller_file);
     if (r.has("structure_file")) {
-        st.structure_file = resolve(path, r.text("structure_file"));
+        st.structure_file = schema::resolvePath(path, r.text("structure_file"));
         if (!fs::exists(st.structure_file)) r.fail("structure_file", "the file does not exist", st.structure_file);
     }
     const double vd = prop.operating.v_dive;

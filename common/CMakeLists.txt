@@ -1,25 +1,34 @@
-# whirl_common: conventions, input schema, errors, logging, atomic output. Used by every library;
+# whirl_common: conventions, the input schema (declarations, records, YAML text, generated docs), the matrix inputs
+# of model files, errors, logging, atomic output, the one checksum and the one HDF5 layer. Used by every library;
 # depends on no other whirl library.
+
+# whirl_hdf5_c: the HDF5 C library (headers and libraries), for the libraries and tests that include
+# whirl/hdf5_layer.hpp (HDF5 stays private to them).
+add_library(whirl_hdf5_c INTERFACE)
+if(TARGET HDF5::HDF5)
+  target_link_libraries(whirl_hdf5_c INTERFACE HDF5::HDF5)
+else()
+  target_include_directories(whirl_hdf5_c INTERFACE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(whirl_hdf5_c INTERFACE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(whirl_hdf5_c INTERFACE ${HDF5_DEFINITIONS})
+endif()
+
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(whirl_common
   src/schema.cpp
+  src/record.cpp
+  src/yaml_text.cpp
+  src/schema_doc.cpp
+  src/matrix_input.cpp
   src/error.cpp
   src/io.cpp
+  src/checksum.cpp
   src/log.cpp
-  src/tm_file.cpp
-  src/tm_ops.cpp
+  src/hdf5_layer.cpp
   src/hdf5_io.cpp
   src/roots.cpp
   src/numbers.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(whirl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_common PUBLIC yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)
-target_link_libraries(whirl_common PRIVATE Boost::headers)
-# TM files (tm_file.hpp) use the HDF5 C API; its headers stay private to this library.
-if(TARGET HDF5::HDF5)
-  target_link_libraries(whirl_common PRIVATE HDF5::HDF5)
-else()
-  target_include_directories(whirl_common PRIVATE ${HDF5_INCLUDE_DIRS})
-  target_link_libraries(whirl_common PRIVATE ${HDF5_C_LIBRARIES})
-  target_compile_definitions(whirl_common PRIVATE ${HDF5_DEFINITIONS})
-endif()
+target_link_libraries(whirl_common PRIVATE Boost::headers whirl_hdf5_c)

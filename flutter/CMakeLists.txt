@@ -15,7 +15,7 @@ add_library(whirl_flutter
   src/stability_map.cpp)
 target_include_directories(whirl_flutter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_dlm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads PRIVATE whirl_nastran)
+target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_tm whirl_dlm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads PRIVATE whirl_nastran)
 # flutter/ never includes Simbody (SPEC §9), so Eigen's internal range checks may be switched off here
 # (NDEBUG itself stays undefined project-wide).
 target_compile_definitions(whirl_flutter PRIVATE EIGEN_NO_DEBUG)

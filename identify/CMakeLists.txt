@@ -6,4 +6,4 @@ add_library(whirl_identify
   src/tm_ops.cpp
   src/linear_tm.cpp)
 target_include_directories(whirl_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(whirl_identify PUBLIC whirl_sim whirl_common PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen PkgConfig::FFTW3 spdlog::spdlog fmt::fmt Threads::Threads)
+target_link_libraries(whirl_identify PUBLIC whirl_sim whirl_tm whirl_common PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen PkgConfig::FFTW3 spdlog::spdlog fmt::fmt Threads::Threads)

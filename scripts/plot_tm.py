@@ -102,7 +102,7 @@ def attr_str(f, name):
 
 
 def fnv1a(buffers):
-    """FNV-1a (64 bit) over the bytes, as Whirl's H_checksum (common/src/tm_file.cpp)."""
+    """FNV-1a (64 bit) over the bytes, as Whirl's H_checksum (tm/src/file.cpp)."""
     h = 1469598103934665603
     for b in buffers:
         for c in b:

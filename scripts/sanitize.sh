@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 
 BUILD="${WHIRL_SANITIZE_BUILD:-build-asan}"
 JOBS="${WHIRL_SANITIZE_JOBS:-2}"
-TARGETS_DEFAULT="test_common test_nastran test_tm_file test_flutter test_beam test_sim test_identify test_linear_tm test_dlm test_airframe"
+TARGETS_DEFAULT="test_common test_tm test_nastran test_flutter test_beam test_sim test_identify test_linear_tm test_dlm test_airframe"
 TARGETS="${WHIRL_SANITIZE_TARGETS:-$TARGETS_DEFAULT}"
 # tests of programs not built here show up as <program>_NOT_BUILT; the long Simbody runs (with "all")
 EXCLUDE_DEFAULT='_NOT_BUILT$|^(ChainBlade|IdentifyQuality|PylonValidation|cli\.(Run|Sweep|Validate)\.)'

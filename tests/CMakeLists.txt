@@ -36,7 +36,9 @@ whirl_add_test(test_pylon whirl_validate TIMEOUT 900 test_pylon_validation.cpp)
 
 # Command-line tests (bad input, JSON outputs, generated docs) run the real `whirl` binary.
 add_subdirectory(cli)
-# Flutter solvers, model files, TM files and the flutter CLI.
+# TM sets, TM files and their checksums (whirl_tm).
+add_subdirectory(tm)
+# Flutter solvers, model files and the flutter CLI.
 add_subdirectory(flutter)
 add_subdirectory(nastran)
 add_subdirectory(dlm)

@@ -17,7 +17,7 @@
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
 #include "whirl/identify/tm_set.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 #include "whirl/sim/modal_blade.hpp"
 
 using namespace whirl;

@@ -8,7 +8,9 @@
 
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
+#include "whirl/schema_doc.hpp"
+#include "whirl/yaml_text.hpp"
 
 using namespace whirl;
 using whirl::schema::Record;

@@ -10,6 +10,7 @@
 //  * the numerics version is part of the key.
 #include <gtest/gtest.h>
 
+#include "aggregate_fields.hpp"
 #include "reference_propeller.hpp"
 
 #include <cstddef>
@@ -28,26 +29,9 @@ using fields::Role;
 
 namespace {
 
-// ---- the number of fields of an aggregate, without its field table ----
-struct AnyField {
-    template <class T>
-    operator T() const;  // unevaluated only
-};
-template <class T, class... A>
-auto braceInit(int) -> decltype(T{std::declval<A>()...}, std::true_type{});
-template <class T, class...>
-std::false_type braceInit(...);
-template <class T, std::size_t... I>
-constexpr bool initialisableWith(std::index_sequence<I...>) {
-    return decltype(braceInit<T, decltype((void)I, AnyField{})...>(0))::value;
-}
-template <class T, std::size_t N = 0>
-constexpr std::size_t aggregateFields() {
-    static_assert(std::is_aggregate_v<T>, "settings structs are aggregates");
-    if constexpr (N > 64) return N;
-    else if constexpr (initialisableWith<T>(std::make_index_sequence<N + 1>{})) return aggregateFields<T, N + 1>();
-    else return N;
-}
+// ---- the number of fields of an aggregate, without its field table: aggregate_fields.hpp ----
+using whirl::test_util::aggregateFields;
+
 template <class T>
 std::size_t tableFields() {
     std::size_t n = 0;

@@ -17,6 +17,7 @@
 
 using namespace whirl;
 using namespace whirl::identify;
+using namespace whirl::tm;  // the TM operations (whirl/tm/ops.hpp)
 using cd = std::complex<double>;
 
 namespace {

@@ -11,10 +11,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "whirl/airframe/calculix.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
-#include "whirl/schema.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/record.hpp"
+#include "whirl/tm/units.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::airframe {
 using schema::Record;
@@ -214,7 +216,7 @@ const Schema& airframeFileSchema() {
         s.text("description", "Free text: origin, mass case, reference").def("");
         s.choice("units", {"SI", "t-mm-s"},
                  "Unit system of every value in the file: SI (kg, m, s, N) or t-mm-s (t, mm, s, N; the thesis' NASTRAN model), "
-                 "converted to SI with the factors of common/include/whirl/tm_ops.hpp")
+                 "converted to SI with the factors of tm/include/whirl/tm/units.hpp")
             .def("SI");
         s.integer("modes", "Modes to keep, lowest first, rigid-body modes included").def(50.0).atLeast(1).atMost(5000);
         s.real("shift_hz", "Hz", "Spectral shift of the eigensolver (any value near the lowest elastic modes)").def(1.0).positive();
@@ -256,8 +258,7 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
     out.shift_hz = r.real("shift_hz");
     if (r.has("aero_file")) {
         out.aero_file = r.text("aero_file");
-        const std::filesystem::path fp(out.aero_file);
-        out.aero_path = fp.is_absolute() ? fp.string() : (std::filesystem::path(path).parent_path() / fp).lexically_normal().string();
+        out.aero_path = schema::resolvePath(path, out.aero_file);
         if (!std::filesystem::is_regular_file(out.aero_path)) r.fail("aero_file", "the file does not exist", out.aero_path);
     }
     const Factors f = factorsOf(out.units);
@@ -478,8 +479,7 @@ AirframeFile parseAirframeText(const std::string& text, const std::string& path)
             }
             if (c.has("propeller_file")) {
                 p.propeller_file = c.text("propeller_file");
-                const std::filesystem::path fp(p.propeller_file);
-                p.propeller_path = fp.is_absolute() ? fp.string() : (std::filesystem::path(path).parent_path() / fp).lexically_normal().string();
+                p.propeller_path = schema::resolvePath(path, p.propeller_file);
             }
             p.line = c.line();
             out.propellers.push_back(p);

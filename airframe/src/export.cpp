@@ -12,12 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/nastran/bdf.hpp"
 #include "whirl/nastran/op4.hpp"
 #include "whirl/nastran/punch.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::airframe {
 namespace fs = std::filesystem;

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "whirl/error.hpp"
+#include "whirl/record.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::airframe {
 

@@ -2,6 +2,7 @@
 // See model_input.hpp.
 #include "whirl/dlm/model_input.hpp"
 
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/hdf5_io.hpp"
@@ -83,32 +84,27 @@ bool indexedKey(const std::string& key, const std::string& head, std::size_t& in
     return true;
 }
 
-void appendBytes(std::string& s, const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }
-void appendMatrix(std::string& s, const Eigen::MatrixXd& m) {
-    const Eigen::Index r = m.rows(), c = m.cols();
-    appendBytes(s, &r, sizeof r);
-    appendBytes(s, &c, sizeof c);
-    for (Eigen::Index j = 0; j < c; ++j)
-        for (Eigen::Index i = 0; i < r; ++i) {
-            const double v = m(i, j) == 0.0 ? 0.0 : m(i, j);  // -0 and +0 hash alike
-            appendBytes(s, &v, sizeof v);
-        }
+void appendMatrix(ChecksumBytes& s, const Eigen::MatrixXd& m) {
+    s.value(m.rows());
+    s.value(m.cols());
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+        for (Eigen::Index i = 0; i < m.rows(); ++i) s.num(m(i, j) == 0.0 ? 0.0 : m(i, j));  // -0 and +0 hash alike
 }
 
 // Part of the cache key: bump it whenever the DLM or the spline code changes its results, so that caches of
 // the previous code are recomputed. 2: the cache carries a checksum of its data.
 constexpr const char* kCacheFormat = "whirl-dlm-q 2";
 
-// FNV-1a (hashText, io.hpp, the one hash of Whirl) over the key and the bytes of k, Q_re and Q_im as stored
+// FNV-1a (checksum.hpp, the one checksum of Whirl) over the key and the bytes of k, Q_re and Q_im as stored
 std::string cacheChecksum(const std::string& key, const std::vector<double>& k, const std::vector<double>& re,
                           const std::vector<double>& im) {
-    std::string s = key;
+    ChecksumBytes s;
+    s.bytes(key.data(), key.size());
     for (const std::vector<double>* v : {&k, &re, &im}) {
-        const std::size_t n = v->size();
-        appendBytes(s, &n, sizeof n);
-        if (n) appendBytes(s, v->data(), n * sizeof(double));
+        s.value(v->size());
+        s.bytes(v->data(), v->size() * sizeof(double));
     }
-    return hashText(s);
+    return s.hex();
 }
 
 // Q(k) of the cache when its key matches and its data pass the checksum; empty otherwise (absent, foreign or
@@ -329,32 +325,30 @@ ModelAeroInput readModelAero(const Record& ae, double f, const std::string& mode
     const std::string c = ae.text("cache");
     if (c != "none") {
         namespace fs = std::filesystem;
-        const fs::path mf(model_file);
-        fs::path p = c == "MODEL.dlm-cache.h5" ? fs::path(mf.filename().string() + ".dlm-cache.h5") : fs::path(c);
-        if (!p.is_absolute()) p = mf.parent_path() / p;
-        in.cache_path = p.lexically_normal().string();
+        const std::string name = c == "MODEL.dlm-cache.h5" ? fs::path(model_file).filename().string() + ".dlm-cache.h5" : c;
+        in.cache_path = fs::path(schema::resolvePath(model_file, name)).lexically_normal().string();
     }
     return in;
 }
 
 std::string cacheKey(const Lattice& lattice, const BoxModes& modes, const Eigen::VectorXd& box_factors, double mach,
                      const std::vector<double>& k_list, double b_ref) {
-    std::string s = kCacheFormat;
-    const int sym = static_cast<int>(lattice.symmetry());
-    appendBytes(s, &sym, sizeof sym);
+    ChecksumBytes s;
+    s.bytes(kCacheFormat, std::strlen(kCacheFormat));
+    s.value(static_cast<int>(lattice.symmetry()));
     for (const Box& b : lattice.boxes()) {
-        for (const auto& c : b.corners) appendBytes(s, c.data(), 3 * sizeof(double));
-        appendBytes(s, b.normal.data(), 3 * sizeof(double));
-        appendBytes(s, &b.area, sizeof b.area);
+        for (const auto& c : b.corners) s.bytes(c.data(), 3 * sizeof(double));
+        s.bytes(b.normal.data(), 3 * sizeof(double));
+        s.num(b.area);
     }
     appendMatrix(s, modes.h_load);
     appendMatrix(s, modes.h_colloc);
     appendMatrix(s, modes.slope_colloc);
     appendMatrix(s, box_factors);
-    appendBytes(s, &mach, sizeof mach);
-    appendBytes(s, &b_ref, sizeof b_ref);
-    for (double k : k_list) appendBytes(s, &k, sizeof k);
-    return hashText(s);
+    s.num(mach);
+    s.num(b_ref);
+    for (double k : k_list) s.num(k);
+    return s.hex();
 }
 
 std::shared_ptr<const ModelAero> buildModelAero(const Record& ae, ModelAeroInput input, StructuralGrids grids) {

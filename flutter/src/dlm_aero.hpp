@@ -7,7 +7,7 @@
 #include "whirl/dlm/model_input.hpp"
 #include "whirl/flutter/aero.hpp"
 #include "whirl/flutter/model_file.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
 
 #include <functional>
 #include <string>

@@ -1,6 +1,7 @@
 // Modal model files: schema declarations and parsing (see model_file.hpp).
 #include "whirl/flutter/model_file.hpp"
 
+#include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
 #include "whirl/dlm/aero.hpp"
 #include "whirl/dlm/model_input.hpp"
@@ -8,9 +9,13 @@
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
+#include "whirl/matrix_input.hpp"
 #include "whirl/numbers.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/record.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
+#include "whirl/tm/units.hpp"
+#include "whirl/yaml_text.hpp"
 
 #include "dlm_aero.hpp"
 #include "nastran_structure.hpp"
@@ -335,63 +340,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string resolvePath(const std::string& modelFile, const std::string& p) {
-    const fs::path q(p);
-    if (q.is_absolute()) return p;
-    return (fs::path(modelFile).parent_path() / q).lexically_normal().string();
-}
-
-// A matrix from a CSV file (rows per line; commas or blanks; '#' comments) or FILE.h5:/dataset.
-MatXd readMatrixFile(const Record& r, const std::string& key) {
-    const std::string spec = r.text(key);
-    const auto h5 = spec.find(".h5:");
-    if (h5 != std::string::npos) {
-        const std::string file = resolvePath(r.file(), spec.substr(0, h5 + 3)), ds = spec.substr(h5 + 4);
-        h5::Dataset d;
-        try {
-            d = h5::readDataset(file, ds);
-        } catch (const Error& e) {
-            r.fail(key, e.what());
-        }
-        MatXd m(d.dims[0], d.dims[1]);
-        for (std::size_t i = 0; i < d.dims[0]; ++i)
-            for (std::size_t j = 0; j < d.dims[1]; ++j) m(i, j) = d.data[i * d.dims[1] + j];
-        return m;
-    }
-    const std::string file = resolvePath(r.file(), spec);
-    std::ifstream in(file);
-    if (!in) r.fail(key, fmt::format("cannot open the file '{}'", file), spec);
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    int ln = 0;
-    while (std::getline(in, line)) {
-        ++ln;
-        const auto hash = line.find('#');
-        if (hash != std::string::npos) line.resize(hash);
-        for (char& c : line)
-            if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
-        std::istringstream ss(line);
-        std::vector<double> row;
-        std::string tok;
-        while (ss >> tok) {
-            double v = 0;
-            if (!parseReal(tok, v))  // the whole token (a NUL byte inside is not its end), decimal, finite
-                throw InputError(file, ln, "", "expected a finite decimal number", "'" + tok + "'");
-            row.push_back(v);
-        }
-        if (row.empty()) continue;
-        if (!rows.empty() && row.size() != rows.front().size())
-            throw InputError(file, ln, "", fmt::format("expected {} numbers like the first row", rows.front().size()),
-                             std::to_string(row.size()));
-        rows.push_back(row);
-    }
-    if (rows.empty()) throw InputError(file, 0, "", "the file has no numbers");
-    MatXd m(rows.size(), rows.front().size());
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        for (std::size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-    return m;
-}
-
 MatXd fromRows(const std::vector<std::vector<double>>& v) {
     if (v.empty()) return MatXd();
     MatXd m(v.size(), v.front().size());
@@ -400,30 +348,13 @@ MatXd fromRows(const std::vector<std::vector<double>>& v) {
     return m;
 }
 
-// `key` inline or `key_file`; empty when neither is given and !required.
+// `key` inline or `key_file` (CSV, HDF5: the one matrix reader of model files, whirl/matrix_input.hpp); empty when
+// neither is given and !required.
 MatXd matrixOrFile(const Record& r, const std::string& key, bool required, int rows, int cols) {
-    const std::string fkey = key + "_file";
-    const bool inl = r.has(key), file = r.has(fkey);
-    if (inl && file) r.fail(fkey, fmt::format("give either `{}` or `{}`, not both", key, fkey));
-    if (!inl && !file) {
-        if (required) r.fail(key, fmt::format("required key is missing (or give {})", fkey));
-        return MatXd();
-    }
-    const std::string where = inl ? key : fkey;
-    MatXd m;
-    if (inl) {
-        const auto v = r.matrix(key);
-        for (std::size_t i = 1; i < v.size(); ++i)
-            if (v[i].size() != v[0].size())
-                r.failItem(key, i, fmt::format("all rows need {} numbers like the first", v[0].size()), std::to_string(v[i].size()));
-        m = fromRows(v);
-    } else {
-        m = readMatrixFile(r, fkey);
-    }
-    if ((rows > 0 && m.rows() != rows) || (cols > 0 && m.cols() != cols))
-        r.fail(where, fmt::format("must be {} x {}", rows > 0 ? std::to_string(rows) : std::string("any"),
-                                  cols > 0 ? std::to_string(cols) : std::string("any")),
-               fmt::format("{} x {}", m.rows(), m.cols()));
+    const schema::Matrix in = schema::matrixInput(r, key, required, rows, cols);
+    MatXd m(in.rows, in.cols);
+    for (std::size_t i = 0; i < in.rows; ++i)
+        for (std::size_t j = 0; j < in.cols; ++j) m(i, j) = in(i, j);
     return m;
 }
 
@@ -468,10 +399,10 @@ RotationSense senseOf(const std::string& s) { return s == "plus_x" ? RotationSen
 HubKinematics hubKinematicsOf(const std::string& s) { return parseHubKinematics(s); }  // schema-checked names
 
 // TM file -> TabulatedPropeller with the attachment's checks (issue 10 §2), each recorded in info.checks.
-// The post-processing is whirl::tm's (common/tm_ops.hpp), the same code as `whirl tm`.
+// The post-processing is whirl::tm's (whirl/tm/ops.hpp), the same code as `whirl tm`.
 std::shared_ptr<const PropellerModel> loadTm(const Record& a, PropellerInfo& info, RotationSense& sense, double& omega, double rho,
                                              std::shared_ptr<const PropellerModel>& steady) {
-    const std::string file = resolvePath(a.file(), a.text("tm_file"));
+    const std::string file = a.filePath("tm_file");
     tm::TransferMatrixSet t;
     try {
         t = tm::readTmFile(file);
@@ -698,7 +629,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
     out.name = r.text("name");
     out.description = r.text("description");
     out.units = r.text("units");
-    // one table of unit factors for the structure, the hub modes, the aerodynamics and the TMs (common/tm_ops.hpp)
+    // one table of unit factors for the structure, the hub modes, the aerodynamics and the TMs (whirl/tm/units.hpp)
     const tm::UnitFactors uf = tm::unitFactorsToSi(out.units);
     const double eFactor = uf.energy, lFactor = uf.length, qFactor = uf.volume;
 
@@ -845,7 +776,7 @@ ModalModelFile parseModalModelText(const std::string& text, const std::string& p
         const Mat4d T = transformOf(a.text("transform"));
         if (info.model == "hr") {
             if (!resolver) a.fail("propeller_file", "propeller files cannot be read here (no resolver given)");
-            HrFromPropellerFile req{resolvePath(a.file(), a.text("propeller_file")), a.file(), a.line("propeller_file"),
+            HrFromPropellerFile req{a.filePath("propeller_file"), a.file(), a.line("propeller_file"),
                                     a.path("propeller_file")};
             HouboltReedParams p = resolver(req);
             if (a.boolean("mirror")) {

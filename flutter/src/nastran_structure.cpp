@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <set>
 
@@ -23,13 +22,6 @@ namespace whirl::flutter {
 using schema::Record;
 
 namespace {
-namespace fs = std::filesystem;
-
-std::string resolve(const std::string& modelFile, const std::string& p) {
-    const fs::path q(p);
-    if (q.is_absolute()) return p;
-    return (fs::path(modelFile).parent_path() / q).lexically_normal().string();
-}
 
 std::string upper(std::string s) {
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -174,9 +166,9 @@ NastranStructure readNastranStructure(const Record& st, const std::vector<Nastra
         if (!st.has(k)) st.fail(k, "required for format nastran");
     for (const char* k : {"mass", "mass_file", "stiffness", "stiffness_file", "damping", "damping_file"})
         if (st.has(k)) st.fail(k, "not used with format nastran (the matrices come from the OP4 file: MHH, KHH, BHH, K4HH)");
-    out.op4 = resolve(st.file(), st.text("op4"));
-    out.punch = resolve(st.file(), st.text("punch"));
-    out.bdf = resolve(st.file(), st.text("bdf"));
+    out.op4 = st.filePath("op4");
+    out.punch = st.filePath("punch");
+    out.bdf = st.filePath("bdf");
 
     // ---- bulk data: the propeller grids and their CD systems ----
     nastran::BulkData bulk;

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "whirl/flutter/types.hpp"
-#include "whirl/schema.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/record.hpp"
+#include "whirl/tm/units.hpp"
 
 #include <functional>
 #include <string>
@@ -34,7 +34,7 @@ struct NastranStructure {
 
 // Reads and checks the NASTRAN files named by the structure record `st` (keys op4, punch, bdf, modes; paths
 // relative to the model file) and converts them to SI with `units` (the factors of the model file's unit system
-// `unit_system`, the one table of tm_ops.hpp). Throws whirl::InputError naming the model file, the line and key,
+// `unit_system`, the one table of whirl/tm/units.hpp). Throws whirl::InputError naming the model file, the line and key,
 // and the rule (with the NASTRAN file's own FILE:LINE: key message where the error is inside it); also when
 // KHH_jj / MHH_jj of a selected mode differs from its punch eigenvalue (relative 1e-4, absolute (2 pi 0.01 Hz)^2).
 // Plausibility for the declared units (GRID coordinates beyond 200 m or all within 0.1 m; a rigid-body mass from

@@ -1,7 +1,7 @@
 // Generic propeller-model pieces: finite-difference derivative, orientation transforms, added
 // gyroscopic matrix, tabulated TMs, sums.
 #include "whirl/flutter/propeller.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/ops.hpp"
 
 #include "whirl/error.hpp"
 
@@ -212,7 +212,7 @@ Mat6c TabulatedPropeller::H(double V, double omega) const {
     if (!std::isfinite(V) || V < 0.0) throw Error(fmt::format("{}: airspeed must be >= 0 (got {})", opt_.label, V));
     const bool neg = omega < 0.0;
     const double f = std::abs(omega) / (2.0 * kPi);
-    // the one V-interpolation rule of TMs (whirl/tm_ops.hpp), the same as `whirl tm interpolate`
+    // the one V-interpolation rule of TMs (whirl/tm/ops.hpp), the same as `whirl tm interpolate`
     const tm::SpeedWeights w = tm::speedWeights(V_, V, opt_.low_speed == TabulatedTmOptions::LowSpeed::QuadraticScaling,
                                                 opt_.allow_v_extrapolation, opt_.label);
     Mat6c out = w.w1 * atSpeedIndex(w.i1, f);
@@ -280,7 +280,7 @@ SteadyLoadPropeller::SteadyLoadPropeller(HubKinematics k, std::vector<double> V,
 }
 
 double SteadyLoadPropeller::torqueMoment(double V) const {
-    // the TM's own V interpolation (whirl/tm_ops.hpp): the steady torque goes with the TM it was trimmed for
+    // the TM's own V interpolation (whirl/tm/ops.hpp): the steady torque goes with the TM it was trimmed for
     const tm::SpeedWeights w = tm::speedWeights(V_, V, opt_.low_speed == TabulatedTmOptions::LowSpeed::QuadraticScaling,
                                                 opt_.allow_v_extrapolation, opt_.label);
     return w.w1 * M_[w.i1] + (w.i0 != tm::SpeedWeights::kZero ? w.w0 * M_[w.i0] : 0.0);

@@ -15,7 +15,7 @@
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
 #include "whirl/parallel.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/yaml_text.hpp"
 #include "whirl/sim/plausibility.hpp"
 
 namespace whirl::identify {

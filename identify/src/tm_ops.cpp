@@ -1,5 +1,5 @@
 // The TM mass removal with the embedded propeller model's mass properties (see identify/tm_ops.hpp); the
-// operation itself is whirl::tm::removeMass (common).
+// operation itself is whirl::tm::removeMass (tm/).
 #include "whirl/identify/tm_ops.hpp"
 
 #include <cmath>

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"

@@ -6,6 +6,7 @@
 
 #include "whirl/error.hpp"
 #include "whirl/sim/blade.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::sim {
 using schema::Record;

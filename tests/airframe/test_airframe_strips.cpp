@@ -19,7 +19,7 @@
 #include "whirl/airframe/export.hpp"
 #include "whirl/airframe/modal.hpp"
 #include "whirl/airframe/strips.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/yaml_text.hpp"
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>

@@ -19,22 +19,6 @@ target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gt
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)
 
-# TM files (common/tm_file.hpp): round trip and rejection of foreign / truncated / altered files.
-add_executable(test_tm_file test_tm_file.cpp test_tm_checksum.cpp)
-target_link_libraries(test_tm_file PRIVATE whirl_common GTest::gtest_main)
-# hdf5_lock.hpp (common/src): the reads' child-process check; the stored fuzz inputs under tests/fuzz/corpus
-target_include_directories(test_tm_file PRIVATE ${PROJECT_SOURCE_DIR}/common/src)
-target_compile_definitions(test_tm_file PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# test_tm_checksum.cpp alters attributes with the HDF5 C API, as another tool would
-if(TARGET HDF5::HDF5)
-  target_link_libraries(test_tm_file PRIVATE HDF5::HDF5)
-else()
-  target_include_directories(test_tm_file PRIVATE ${HDF5_INCLUDE_DIRS})
-  target_link_libraries(test_tm_file PRIVATE ${HDF5_C_LIBRARIES})
-  target_compile_definitions(test_tm_file PRIVATE ${HDF5_DEFINITIONS})
-endif()
-gtest_discover_tests(test_tm_file DISCOVERY_TIMEOUT 60)
-
 # `whirl hr / flutter / map` end to end (the real binary) against the library. Links sim/ only to build
 # the Houbolt-Reed parameters of the propeller file independently of the app.
 if(TARGET whirl)

@@ -6,6 +6,7 @@
 // plumbing (parsing, options, outputs), not physics: the physics of these numbers stand on the independent
 // references of test_hr_exact.cpp, test_gyro_2dof.cpp and test_solver_trust.cpp. The physics checks here
 // (backward whirl of the 2-DOF flutter mode, the DMIG round trip) do not depend on that copy.
+#include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
@@ -13,9 +14,10 @@
 #include "whirl/conventions.hpp"
 #include "whirl/io.hpp"
 #include "whirl/nastran/dmig.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
 #include "whirl/sim/blade.hpp"
+#include "whirl/tm/units.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -315,7 +317,7 @@ TEST(FlutterCli, LongModelTextIsEmbedded) {
 
 // ---- DMIG export for NASTRAN SOL 145 (README "Propeller matrices for NASTRAN (DMIG export)") ----------------
 // The exported DMIG files are read back with whirl_nastran's DMIG reader and compared with the TM file after the
-// same unit and axes operations of tm_ops.hpp (KP = -Re H, BP = -Im H / omega, HC = H), and with the
+// same unit and axes operations of whirl/tm/units.hpp and ops.hpp (KP = -Re H, BP = -Im H / omega, HC = H), and with the
 // Houbolt-Reed library matrices (KP = -K, BP = -(D + G)).
 namespace {
 using nastran::DmigMatrix;

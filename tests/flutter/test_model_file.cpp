@@ -17,7 +17,7 @@
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

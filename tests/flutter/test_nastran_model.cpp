@@ -15,8 +15,8 @@
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

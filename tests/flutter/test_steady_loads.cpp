@@ -9,7 +9,7 @@
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/propeller.hpp"
 #include "tm_sample.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

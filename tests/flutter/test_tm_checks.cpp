@@ -4,14 +4,14 @@
 // flutter run's (relative tolerance 1e-9, opt-in key allow_rho_mismatch), a rotation sense, frame or unit
 // system that does not match the attachment: whirl::InputError naming the model file, the key and the rule;
 // every attribute checked is recorded in PropellerInfo::checks (for flutter.json). The masks applied by the
-// loader are the common TM ops' (whirl/tm_ops.hpp), the same as `whirl tm mask`.
+// loader are the common TM ops' (whirl/tm/ops.hpp), the same as `whirl tm mask`.
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "pylon.hpp"
 #include "tm_sample.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

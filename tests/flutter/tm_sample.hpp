@@ -4,7 +4,7 @@
 
 #include "whirl/error.hpp"
 #include "whirl/flutter/model_file.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 #include <gtest/gtest.h>
 

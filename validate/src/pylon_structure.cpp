@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "whirl/error.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
 
 namespace whirl::validate {
 

@@ -18,7 +18,7 @@
 
 #include <fmt/format.h>
 
-#include "whirl/io.hpp"
+#include "whirl/checksum.hpp"
 
 namespace whirl::fields {
 

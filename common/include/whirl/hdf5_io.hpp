@@ -1,4 +1,5 @@
-// Small HDF5 helpers for model inputs and result tables (the TM file format is in tm_file.hpp).
+// HDF5 files of model inputs, caches and result tables (the TM file format: whirl/tm/file.hpp), on the HDF5
+// layer of whirl/hdf5_layer.hpp; this header does not include <hdf5.h>.
 #pragma once
 
 #include <cstddef>

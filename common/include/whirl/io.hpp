@@ -1,5 +1,5 @@
 // Output helpers: atomic writes (temp file + rename, nothing half-written), output files and folders that never
-// replace an input or a user's file, content hashes for provenance, and the version string every output records.
+// replace an input or a user's file, and the version string every output records (content hashes: checksum.hpp).
 #pragma once
 
 #include <cstdint>
@@ -89,9 +89,6 @@ private:
     int fd_ = -1;
     bool shared_ = false;
 };
-
-// FNV-1a 64-bit hash of a text, as 16 hex digits (used to identify model inputs in outputs).
-std::string hashText(const std::string& text);
 
 const char* version();  // Whirl version, e.g. "0.1.0"
 

@@ -1,16 +1,15 @@
-// The schema layer: every key of every model file is declared once, here-through, with its type,
-// unit, default, allowed range and description (SHARPy-style). Parsing validates a YAML document
-// against the declaration, converts to SI, rejects unknown keys, and reports every error as
+// The schema layer: every key of every model file is declared once, with its type, unit, default, allowed range and
+// description (SHARPy-style). The declarations are here; a YAML map is read and validated against them by Record
+// (record.hpp: converted to SI, unknown keys rejected, every error as
 //   FILE:LINE: key 'a.b[2].c': rule broken (got ...)
-// The model-file reference in docs/ is generated from the same declarations (whirl schema).
+// ), the YAML text is loaded by yaml_text.hpp, and the model-file reference in docs/ is generated from the same
+// declarations (schema_doc.hpp, `whirl schema`).
 #pragma once
 
-#include <memory>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace whirl::schema {
 
@@ -31,6 +30,9 @@ enum class UnitParts {
 // Factor from `unit` to SI ("mm" -> 1e-3, "t mm^2" -> 1e-3, "N mm/MPa" -> 1e-9, "deg" -> pi/180, "-" -> 1).
 // Throws std::logic_error for a text that is not a unit of the form above.
 double unitToSi(const std::string& unit);
+// The shortest text that reads back as the same double ({:g} would write 2 pi as 6.28319): defaults, ranges, values
+// in messages.
+std::string numberText(double v);
 
 class Schema;
 
@@ -103,65 +105,5 @@ private:
     std::string name_, description_;
     std::vector<Key> keys_;
 };
-
-// One validated YAML map. Values are returned in SI; absent optional keys give their default.
-class Record {
-public:
-    // Parse a file / a text and validate it against `schema`. Throws whirl::InputError.
-    static Record parseFile(const std::string& path, const Schema& schema);
-    static Record parseText(const std::string& text, const std::string& filename, const Schema& schema);
-
-    bool has(const std::string& key) const;  // present in the file
-    double real(const std::string& key) const;
-    int integer(const std::string& key) const;
-    bool boolean(const std::string& key) const;
-    std::string text(const std::string& key) const;  // String and Choice
-    std::vector<double> reals(const std::string& key) const;
-    std::vector<std::vector<double>> matrix(const std::string& key) const;
-    Record object(const std::string& key) const;  // an absent optional object gives an empty record
-    std::vector<Record> objects(const std::string& key) const;
-
-    int line(const std::string& key = {}) const;  // 1-based line of the key's value (or of this map)
-    int lineOfItem(const std::string& key, std::size_t i) const;  // line of element/row i of a list or matrix
-    // Throw an InputError located at element/row i of list/matrix `key` (path "key[i]").
-    [[noreturn]] void failItem(const std::string& key, std::size_t i, const std::string& rule, const std::string& got = {}) const;
-    std::string path(const std::string& key) const;  // e.g. "blade.stations[3].EI_flap"
-    const std::string& file() const { return doc_->file; }
-    const std::string& sourceText() const { return doc_->text; }
-    const Schema& schema() const { return *schema_; }
-
-    // Throw an InputError located at `key` of this record.
-    [[noreturn]] void fail(const std::string& key, const std::string& rule, const std::string& got = {}) const;
-
-private:
-    struct Doc {
-        std::string file, text;
-    };
-    Record(std::shared_ptr<const Doc> doc, const Schema* schema, YAML::Node node, std::string path, int line);
-    const Key& keyOf(const std::string& key) const;
-    YAML::Node valueOf(const std::string& key) const;  // null node when absent
-    void validate() const;
-
-    std::shared_ptr<const Doc> doc_;
-    const Schema* schema_ = nullptr;
-    YAML::Node node_;
-    std::string path_;
-    int line_ = 0;
-};
-
-// Plain-text reference (one line per key) of a set of schemas.
-std::string toText(const std::vector<const Schema*>& roots);
-
-// Markdown reference of a set of schemas (sub-schemas included once each, in order of appearance).
-std::string toMarkdown(const std::vector<const Schema*>& roots, const std::string& title);
-
-// Read a whole file; throws whirl::Error naming the file when it cannot be read.
-std::string readTextFile(const std::string& path);
-
-// The one YAML reader of Whirl: exactly one document of valid UTF-8 text. Malformed YAML, a second
-// document ('---'), text after the end of the document and a ',' outside a flow collection (on which
-// yaml-cpp 0.7's own multi-document reader never returns) are InputErrors naming the file and line.
-YAML::Node loadYamlText(const std::string& text, const std::string& filename);
-YAML::Node loadYamlFile(const std::string& path);
 
 }  // namespace whirl::schema

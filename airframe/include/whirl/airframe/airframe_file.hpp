@@ -3,7 +3,7 @@
 //
 // Units: the file's `units` key is "SI" (kg, m, s, N, rad) or "t-mm-s" (t, mm, s, N, rad: the unit system of
 // the thesis' NASTRAN model). Every value is converted once to SI on reading with the factors of
-// whirl::tm::unitFactorsToSi (common/include/whirl/tm_ops.hpp, the one table of unit systems): from the mass,
+// whirl::tm::unitFactorsToSi (whirl/tm/units.hpp, the one table of unit systems): from the mass,
 // length and force factors m, l, f, a quantity of dimension mass^a length^b force^c scales by m^a l^b f^c
 // (EI: N mm^2 -> N m^2 = l^2 f = 1e-6; mass per length t/mm -> kg/m = m / l = 1e6; mass inertia t mm^2 ->
 // kg m^2 = m l^2 = 1e-3; spring N/mm -> N/m = f / l = 1e3; N mm/rad -> N m/rad = f l = 1e-3).
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "whirl/airframe/model.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
 
 namespace whirl::airframe {
 

@@ -20,7 +20,7 @@
 //                its place among the exported modal models' modes (= the `mode` of whirl flutter's output;
 //                null for the rigid-body modes, which are not exported).
 // Modal coordinates are those of the modal result (mass-normalised in SI); in t-mm-s the generalised matrices
-// scale by 1 / (force x length) = 1e3 and translations by 1 / length = 1e3 (tm_ops.hpp's table).
+// scale by 1 / (force x length) = 1e3 and translations by 1 / length = 1e3 (whirl/tm/units.hpp's table).
 #pragma once
 
 #include <string>

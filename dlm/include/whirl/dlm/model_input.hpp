@@ -17,7 +17,7 @@
 #include "whirl/dlm/aero.hpp"
 #include "whirl/dlm/lattice.hpp"
 #include "whirl/dlm/spline.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
 
 #include <Eigen/Dense>
 

@@ -12,14 +12,14 @@
 // CD system into basic (nastran/basic_modes.hpp) and then into frame P with `node_axes`. Structural damping:
 // NASTRAN's complex stiffness K + i K4HH; the flutter equation's is K (1 + i g) per mode (i g_j K_jj), so a
 // diagonal K4HH becomes g_j = K4_jj / K_jj exactly and a coupled K4HH is refused (InputError). Units: the
-// file's `units` with the one table of common/tm_ops.hpp (generalised matrices x energy factor, hub
+// file's `units` with the one table of whirl/tm/units.hpp (generalised matrices x energy factor, hub
 // translations x length factor). KHH_jj / MHH_jj must equal the punch eigenvalue of each selected mode
 // (InputError otherwise); GRID coordinates and a rigid-body mass implausible for `units` are warnings.
 //
 // TM attachments (issue 10 §2): frame, units, rotation sense, mass_removed against
 // structure_carries_propeller_mass and rho against flutter.rho (relative 1e-9; allow_rho_mismatch) are checked
 // (InputError naming the key) and recorded in PropellerInfo::checks; units and masks are applied with the
-// common TM operations (whirl/tm_ops.hpp), the same code as `whirl tm`.
+// TM operations (whirl/tm/ops.hpp), the same code as `whirl tm`.
 #pragma once
 
 #include "whirl/dlm/model_input.hpp"

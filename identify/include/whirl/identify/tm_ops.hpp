@@ -1,25 +1,15 @@
-// TM post-processing that needs the propeller model: the mass removal with the mass properties of the TM
-// file's embedded propeller (Simbody model of sim/). Every other operation lives in whirl_common
-// (whirl/tm_ops.hpp, namespace whirl::tm) so that flutter/ runs the same code; it is re-exported here.
+// The TM mass removal with the mass properties of the TM file's embedded propeller (the model of sim/): above sim,
+// so here. The operation itself and every other TM operation are whirl::tm's (whirl/tm/ops.hpp), the same code in
+// `whirl tm` and the flutter loader.
 #pragma once
 
 #include <string>
+#include <vector>
 
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/ops.hpp"
+#include "whirl/tm/set.hpp"
 
 namespace whirl::identify {
-
-using tm::Mat6;
-using tm::applyMask;
-using tm::convertUnits;
-using tm::flipRotationSense;
-using tm::interpolateV;
-using tm::removeMass;
-using tm::rotateAxes;
-using tm::rotationFlipSigns;
-using tm::thesisA2Signs;
-using tm::turnXY180;
 
 // The propeller's mass, polar and transverse inertia about the hub (kg, kg m^2) per speed of a TM set, from its
 // embedded model (with its k_scale / m_scale) at each speed's own trim pitch (trim/pitch_075; the model's nominal

@@ -10,7 +10,7 @@
 
 #include "whirl/identify/identify.hpp"
 #include "whirl/sim/blade.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 namespace whirl::identify {
 

@@ -13,7 +13,7 @@
 
 #include "whirl/conventions.hpp"
 #include "whirl/fields.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/record.hpp"
 
 namespace whirl::sim {
 

@@ -7,7 +7,7 @@
 // as "H only" with exit 0), and its checksum also covers dof_order, load_order and load_sign.
 #include "whirl/error.hpp"
 #include "whirl/hdf5_io.hpp"
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/file.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

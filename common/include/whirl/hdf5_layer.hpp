@@ -1,12 +1,18 @@
-// The HDF5 layer under Whirl's readers and writers (tm_file.cpp, hdf5_io.cpp; defined in hdf5_io.cpp):
+// The one HDF5 layer under Whirl's readers and writers (the TM file, tm/src/file.cpp; model inputs, caches and
+// result tables, hdf5_io.cpp; defined in common/src/hdf5_layer.cpp). It includes <hdf5.h>: only libraries that
+// read or write HDF5 themselves include it (they link HDF5, the CMake target whirl_hdf5_c).
 // - one lock for every HDF5 call: Debian's libhdf5 is built without thread safety (H5is_library_threadsafe() is
 //   false), and sweeps write point files from worker threads;
-// - files are built in memory (core driver) and written by writeFileAtomic: a full disk is a plain write error,
-//   never a failed H5Fclose that leaves the file open inside libhdf5 (whose exit handler then crashes);
+// - RAII handles (Hid) and quiet errors (QuietHdf5: no HDF5 error stack printed; the callers word the message);
+// - files are built in memory (core driver) and written by writeFileAtomic (temp file + rename): a full disk is a
+//   plain write error, never a failed H5Fclose that leaves the file open inside libhdf5 (whose exit handler then
+//   crashes), and a reader never sees a half-written file;
 // - files are read by libhdf5 only in a forked child process, from an image of their bytes, and the result comes
 //   back packed through a pipe: a damaged file that makes libhdf5 itself overflow a buffer, use freed memory or
 //   crash (in H5Aexists on a corrupted attribute message, found by fuzzing) takes down only the child, and the
-//   reader reports a damaged file.
+//   reader reports a damaged file;
+// - the one implementation of each attribute and dataset read and write (string attributes of any padding, the
+//   size checks of a dataset before anything is allocated).
 #pragma once
 
 #include <cstdint>
@@ -16,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
 #include <hdf5.h>
 
 namespace whirl::detail {
@@ -49,12 +54,14 @@ struct QuietHdf5 {  // HDF5 prints its own error stack otherwise
     ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
-// An HDF5 file created in memory (core driver, no backing store) with the creation and access properties `fcpl`
-// and `fapl` (H5P_DEFAULT or a list; copied). commit() flushes it, closes it (its result checked) and writes its
-// bytes to `path` with writeFileAtomic; the destructor closes a file not committed. Throws whirl::Error naming `path`.
+// An HDF5 file created in memory (core driver, no backing store). commit() flushes it, closes it (its result
+// checked) and writes its bytes to `path` with writeFileAtomic; the destructor closes a file not committed. Throws
+// whirl::Error naming `path`. `longest_attribute`: the length of the longest attribute the file will hold; above
+// what a compact attribute may hold (64 KiB) the attributes are kept in dense storage (HDF5 1.8 format, no times in
+// the root group's header); other files keep the original layout, byte for byte.
 class MemoryFile {
 public:
-    MemoryFile(std::string path, hid_t fcpl, hid_t fapl);
+    MemoryFile(std::string path, std::size_t longest_attribute);
     ~MemoryFile();
     MemoryFile(const MemoryFile&) = delete;
     MemoryFile& operator=(const MemoryFile&) = delete;
@@ -144,22 +151,45 @@ private:
     std::size_t pos_ = 0;
 };
 
-// Whether the dataset `d` can hold the `n` numbers its header declares: contiguous / compact data must have that
-// many bytes in the file, chunked (compressed) data at most 1000 times its stored bytes. A damaged header must not
-// make the reader, or HDF5's own buffers, allocate gigabytes for a small file. Returns "" or the reason.
-inline std::string datasetSizeProblem(hid_t d, std::size_t n) {
-    if (n == 0) return {};
-    const hid_t type = H5Dget_type(d), dcpl = H5Dget_create_plist(d);
-    const double declared = static_cast<double>(n) * static_cast<double>(type >= 0 ? H5Tget_size(type) : 8);
-    const double stored = static_cast<double>(H5Dget_storage_size(d));
-    const bool chunked = dcpl >= 0 && H5Pget_layout(dcpl) == H5D_CHUNKED;
-    if (type >= 0) H5Tclose(type);
-    if (dcpl >= 0) H5Pclose(dcpl);
-    if (!chunked && stored < declared)
-        return fmt::format("declares {} numbers ({:.0f} bytes) but the file holds {:.0f} bytes of it (truncated or corrupted file)", n,
-                           declared, stored);
-    if (chunked && declared > 1000.0 * stored + 1e6)
-        return fmt::format("declares {} numbers in {:.0f} stored bytes (an implausible compression ratio: corrupted file)", n, stored);
-    return {};
-}
+// ---- attributes and datasets ----
+// What went wrong reading an attribute or a dataset; the callers word the message (a TM file, a model input).
+enum class ReadProblem {
+    None,
+    Missing,     // no such attribute / link
+    CannotOpen,  // it exists but HDF5 cannot open it
+    WrongType,   // not a string / not one floating-point number
+    TooLarge,    // a dataset of more numbers than the reader allows
+    Damaged,     // a dataset whose storage cannot hold what its header declares (NumbersRead::why)
+    Unreadable,  // the read itself failed
+};
+
+// The string attribute `name` of `loc`: fixed-length strings with any padding (null-terminated as Whirl writes
+// them, null-padded as h5py/numpy write them, space-padded: the padding is removed) and variable-length strings.
+ReadProblem readStringAttribute(hid_t loc, const char* name, std::string& out);
+// The attribute `name` of `loc` holding one floating-point number.
+ReadProblem readNumberAttribute(hid_t loc, const char* name, double& out);
+// A scalar attribute: a null-terminated fixed-length string (its length + 1 bytes), an IEEE double. false on failure.
+bool writeStringAttribute(hid_t loc, const char* name, const std::string& v);
+bool writeNumberAttribute(hid_t loc, const char* name, double v);
+// A dataset of IEEE doubles of shape `dims` (row-major `data`; null: the fill values); `lcpl` the link creation properties (H5P_DEFAULT,
+// or one that creates the intermediate groups); !track_times: no times in its header (the same data give the same
+// bytes). false on failure.
+bool writeDataset(hid_t loc, const char* name, const std::vector<hsize_t>& dims, const double* data, hid_t lcpl, bool track_times);
+
+// Whether `loc` has a link `name` (a dataset or group; false for a path through a missing group).
+inline bool hasLink(hid_t loc, const char* name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
+
+// A dataset read as doubles: its shape, its numbers (row-major) or what went wrong.
+struct NumbersRead {
+    ReadProblem problem = ReadProblem::None;
+    std::vector<hsize_t> dims;
+    std::vector<double> data;
+    std::string why;  // ReadProblem::Damaged: datasetSizeProblem's reason
+};
+// The dataset `name` of `loc` as doubles. `checkShape(dims)` sees the shape before anything is allocated and may throw
+// (the caller's rule for the shape); then a dataset with a dimension or a total of more than `max_numbers` numbers is
+// TooLarge, one whose storage cannot hold what its header declares Damaged.
+NumbersRead readNumbers(hid_t loc, const char* name, std::size_t max_numbers,
+                        const std::function<void(const std::vector<hsize_t>&)>& checkShape);
+
 }  // namespace whirl::detail

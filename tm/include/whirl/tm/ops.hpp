@@ -1,40 +1,18 @@
-// Post-processing of transfer-matrix sets (thesis §4.1, Appendix A.2; SPEC §5), below both identify/ and
-// flutter/: `whirl tm` and the flutter model loader run these same functions. No Simbody: the propeller
-// mass for removeMass is given by the caller (identify/tm_ops.hpp computes it from the embedded model).
-// Every operation on a set appends a line to tm.operations (provenance) and updates the matching attributes.
-//
-// Unit systems (thesis Eq. 4.5-4.6): the ONE table of factors, used by the TM unit conversion and by the
-// modal model files (inline and NASTRAN structures) alike.
+// Post-processing of transfer-matrix sets (thesis §4.1, Appendix A.2), below both identify/ and flutter/:
+// `whirl tm` and the flutter model loader run these same functions. No Simbody: the propeller mass for removeMass is
+// given by the caller (identify/tm_ops.hpp computes it from the embedded model). Every operation on a set
+// appends a line to tm.operations (provenance) and updates the matching attributes. The unit systems: units.hpp.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "whirl/tm_file.hpp"
+#include "whirl/tm/set.hpp"
 
 namespace whirl::tm {
 
 using Mat6 = std::array<std::array<double, 6>, 6>;
-
-// Factors from a unit system to SI (value_SI = factor * value_in_system). "SI" (kg, m, s, N, rad) and
-// "t-mm-s" (t, mm, s, N, rad: force N = t mm/s^2 unchanged, thesis Eq. 4.5) are known.
-struct UnitFactors {
-    double mass = 1.0;    // t -> kg: 1e3
-    double length = 1.0;  // mm -> m: 1e-3
-    double force = 1.0;   // N -> N: 1
-    double moment = 1.0;  // N mm -> N m: 1e-3 (= force * length)
-    // generalised (modal) mass, stiffness and damping with dimensionless modal coordinates: energy units
-    // (t mm^2 = N mm s^2, N mm, N mm s) -> SI: 1e-3 (= force * length)
-    double energy = 1.0;
-    double area = 1.0;    // mm^2 -> m^2
-    double volume = 1.0;  // mm^3 -> m^3 (generalised aerodynamic force per dynamic pressure, Q)
-    // H_ij = F_i / X_j: load factors [Fx..Mz] and DOF factors [x..psi] to SI
-    std::array<double, 6> load{1, 1, 1, 1, 1, 1}, dof{1, 1, 1, 1, 1, 1};
-};
-bool isUnitSystem(const std::string& system);  // "SI" or "t-mm-s"
-// whirl::Error "units: must be SI or t-mm-s (got X)" for another name.
-UnitFactors unitFactorsToSi(const std::string& system);
 
 // Eq. 4.2-4.3: H -= diag(m, m, m, Ip, It, It) omega^2; DOFs x and phi are skipped unless `axial` (they
 // were not identified otherwise, and a negative mass would be added there). The set must be in SI.

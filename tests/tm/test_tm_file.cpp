@@ -1,11 +1,12 @@
-// TM files (common/tm_file.hpp): the layout of issue 4 / SPEC §10 round-trips exactly, and a file Whirl
+// TM files (whirl/tm/file.hpp): the layout of issue 4 / SPEC §10 round-trips exactly, and a file Whirl
 // did not write, a truncated one or an altered one is rejected with a message naming the file.
 // Reference: issue 4 "TM file (HDF5)" (datasets V, freq, H_re, H_im [nV][nf][6][6], attributes).
+#include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
-#include "whirl/tm_file.hpp"
-#include "hdf5_lock.hpp"  // common/src: the child-process check of HDF5 reads
+#include "whirl/tm/file.hpp"
+#include "whirl/hdf5_layer.hpp"  // common/src: the child-process check of HDF5 reads
 
 #include <gtest/gtest.h>
 
@@ -188,7 +189,7 @@ TEST(TmFile, WriterValidatesAndLeavesNothingBehind) {
 }
 
 // Damaged files cannot take the reading process down (issue 16): libhdf5 reads every file in a child process
-// (common/src/hdf5_lock.hpp) and the result comes back packed. A crash there (here a SIGSEGV raised by the read,
+// (whirl/hdf5_layer.hpp) and the result comes back packed. A crash there (here a SIGSEGV raised by the read,
 // as libhdf5 overflows a buffer in H5Aexists on a corrupted attribute message) is a whirl::Error naming the file;
 // the read's own errors come back with their message, its result byte for byte; nothing it does to its memory
 // reaches this process.

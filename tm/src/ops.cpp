@@ -1,5 +1,5 @@
-// TM post-processing (see tm_ops.hpp): thesis §4.1, Appendix A.2.
-#include "whirl/tm_ops.hpp"
+// TM post-processing (see ops.hpp): thesis §4.1, Appendix A.2.
+#include "whirl/tm/ops.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
+#include "whirl/tm/units.hpp"
 
 namespace whirl::tm {
 
@@ -45,25 +46,6 @@ void transform(TransferMatrixSet& t, const Mat6& T) {
 
 bool axialDof(int i) { return i == 0 || i == 3; }  // hub DOFs x and phi (DOF order of conventions.hpp)
 }  // namespace
-
-bool isUnitSystem(const std::string& s) { return s == "SI" || s == "t-mm-s"; }
-
-UnitFactors unitFactorsToSi(const std::string& system) {
-    if (!isUnitSystem(system)) throw Error("units: must be SI or t-mm-s (got " + system + ")");
-    UnitFactors f;
-    if (system == "SI") return f;
-    // thesis Eq. 4.5: t-mm-s; N = t mm / s^2 so forces are unchanged
-    f.mass = 1e3;
-    f.length = 1e-3;
-    f.force = f.mass * f.length;  // 1
-    f.moment = f.force * f.length;
-    f.energy = f.force * f.length;
-    f.area = f.length * f.length;
-    f.volume = f.area * f.length;
-    f.load = {f.force, f.force, f.force, f.moment, f.moment, f.moment};
-    f.dof = {f.length, f.length, f.length, 1.0, 1.0, 1.0};
-    return f;
-}
 
 void removeMass(TransferMatrixSet& t, double m, double Ip, double It, bool axial) {
     removeMass(t, std::vector<double>(t.nV(), m), std::vector<double>(t.nV(), Ip), std::vector<double>(t.nV(), It), axial);
