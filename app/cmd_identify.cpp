@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "nastran_export.hpp"
+#include "whirl/checksum.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 #include "whirl/identify/identify.hpp"
@@ -24,9 +25,10 @@
 #include "whirl/limits.hpp"
 #include "whirl/propeller/model_file.hpp"
 #include "whirl/propeller/plausibility.hpp"
+#include "whirl/record.hpp"
 #include "whirl/sim/trim.hpp"
-#include "whirl/tm_file.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/file.hpp"
+#include "whirl/tm/ops.hpp"
 
 namespace whirl::app {
 namespace {

@@ -21,6 +21,7 @@
 #include "whirl/propeller/mass_properties.hpp"
 #include "whirl/propeller/model_file.hpp"
 #include "whirl/propeller/model_schema.hpp"
+#include "whirl/schema_doc.hpp"
 #include "whirl/sim/beam_fe.hpp"
 #include "whirl/sim/blade_mesh.hpp"
 

@@ -1,6 +1,6 @@
 // The steady-load term of a hub-fixed TM (propeller.hpp; the derivation is in docs/steady-loads.md).
 #include "whirl/flutter/propeller.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/ops.hpp"
 
 #include "whirl/error.hpp"
 
@@ -59,7 +59,7 @@ SteadyLoadPropeller::SteadyLoadPropeller(HubKinematics k, std::vector<double> V,
 }
 
 double SteadyLoadPropeller::torqueMoment(double V) const {
-    // the TM's own V interpolation (whirl/tm_ops.hpp): the steady torque goes with the TM it was trimmed for
+    // the TM's own V interpolation (whirl/tm/ops.hpp): the steady torque goes with the TM it was trimmed for
     const tm::SpeedWeights w = tm::speedWeights(V_, V, opt_.low_speed == TabulatedTmOptions::LowSpeed::QuadraticScaling,
                                                 opt_.allow_v_extrapolation, opt_.label);
     return w.w1 * M_[w.i1] + (w.i0 != tm::SpeedWeights::kZero ? w.w0 * M_[w.i0] : 0.0);

@@ -1,6 +1,6 @@
 // Tabulated transfer matrices (an identified TM set): a cubic spline in frequency, the TMs' V interpolation.
 #include "whirl/flutter/propeller.hpp"
-#include "whirl/tm_ops.hpp"
+#include "whirl/tm/ops.hpp"
 
 #include "whirl/error.hpp"
 
@@ -63,7 +63,7 @@ Mat6c TabulatedPropeller::H(double V, double omega) const {
     if (!std::isfinite(V) || V < 0.0) throw Error(fmt::format("{}: airspeed must be >= 0 (got {})", opt_.label, V));
     const bool neg = omega < 0.0;
     const double f = std::abs(omega) / (2.0 * kPi);
-    // the one V-interpolation rule of TMs (whirl/tm_ops.hpp), the same as `whirl tm interpolate`
+    // the one V-interpolation rule of TMs (whirl/tm/ops.hpp), the same as `whirl tm interpolate`
     const tm::SpeedWeights w = tm::speedWeights(V_, V, opt_.low_speed == TabulatedTmOptions::LowSpeed::QuadraticScaling,
                                                 opt_.allow_v_extrapolation, opt_.label);
     Mat6c out = w.w1 * atSpeedIndex(w.i1, f);

@@ -16,7 +16,7 @@
 #include "whirl/io.hpp"
 #include "whirl/parallel.hpp"
 #include "whirl/propeller/plausibility.hpp"
-#include "whirl/schema.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::identify {
 

@@ -8,6 +8,7 @@
 
 #include "whirl/error.hpp"
 #include "whirl/propeller/model_schema.hpp"
+#include "whirl/yaml_text.hpp"
 
 namespace whirl::propeller {
 using schema::Record;

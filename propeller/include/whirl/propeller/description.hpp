@@ -14,6 +14,7 @@
 
 #include "whirl/conventions.hpp"
 #include "whirl/fields.hpp"
+#include "whirl/record.hpp"
 
 namespace whirl::propeller {
 
