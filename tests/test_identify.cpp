@@ -115,10 +115,10 @@ TEST(Identify, VacuumTmOfRigidBladesIsInertiaPlusGyroscopicAndRoundTripsThroughT
     EXPECT_NO_THROW(checkConfig(c));
     std::vector<PointTM> pts;
     for (std::size_t iv = 0; iv < c.v.size(); ++iv) pts.push_back(identifyConfigPoint(c, iv));
-    const tm::TransferMatrixSet t = assembleTmSet(c, pts);
+    const whirl::tm::TransferMatrixSet t = assembleTmSet(c, pts);
     const std::string file = (std::filesystem::temp_directory_path() / ("whirl_vacuum_tm_" + std::to_string(::getpid()) + ".h5")).string();
-    tm::writeTmFile(file, t);
-    const tm::TransferMatrixSet r = tm::readTmFile(file);
+    whirl::tm::writeTmFile(file, t);
+    const whirl::tm::TransferMatrixSet r = whirl::tm::readTmFile(file);
     std::filesystem::remove(file);
     EXPECT_EQ(r.rho, 0.0);
     EXPECT_EQ(r.V, t.V);
@@ -168,15 +168,15 @@ TEST(Identify, ImplausibleInputsAreRecordedInTheTmFile) {
     c.set.sim.rho = 0.0;
     c.pitch_075 = 30 * kDegToRad;
     c.v = {100.0};
-    const tm::TransferMatrixSet t = assembleTmSet(c, {identifyConfigPoint(c, 0)});
+    const whirl::tm::TransferMatrixSet t = assembleTmSet(c, {identifyConfigPoint(c, 0)});
     int found = 0;
     for (const std::string& op : t.operations)
-        if (op.rfind(tm::kInputWarning, 0) == 0 && op.find("key 'propeller.omega'") != std::string::npos) ++found;
+        if (op.rfind(whirl::tm::kInputWarning, 0) == 0 && op.find("key 'propeller.omega'") != std::string::npos) ++found;
     EXPECT_EQ(found, 1);
     ConfigSpec ok = c;
     ok.prop = reference();
     for (const std::string& op : assembleTmSet(ok, {identifyConfigPoint(ok, 0)}).operations)
-        EXPECT_NE(op.rfind(tm::kInputWarning, 0), 0u) << op;
+        EXPECT_NE(op.rfind(whirl::tm::kInputWarning, 0), 0u) << op;
 }
 
 // Thesis §3.1.2: m_scale scales the blade mass while the rotor's polar inertia stays nominal (keep_polar_inertia):

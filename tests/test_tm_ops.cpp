@@ -24,8 +24,8 @@ using cd = std::complex<double>;
 namespace {
 // a TM set with given V and f and H_ij = value(v, f, i, j)
 template <class F>
-tm::TransferMatrixSet make(const std::vector<double>& V, const std::vector<double>& f, F value) {
-    tm::TransferMatrixSet t;
+whirl::tm::TransferMatrixSet make(const std::vector<double>& V, const std::vector<double>& f, F value) {
+    whirl::tm::TransferMatrixSet t;
     t.resize(V.size(), f.size());
     t.V = V;
     t.freq = f;
@@ -97,7 +97,7 @@ TEST(TmOps, MassRemovalUsesEachSpeedsOwnTrimPitch) {
     c.set.sim.rho = 0.0;
     c.v = {50.0, 150.0};
     const std::vector<PointTM> pts = {identifyPoint(p, c.set, c.v[0], pitch[0]), identifyPoint(p, c.set, c.v[1], pitch[1])};
-    tm::TransferMatrixSet t = assembleTmSet(c, pts);
+    whirl::tm::TransferMatrixSet t = assembleTmSet(c, pts);
     ASSERT_EQ(t.trim_pitch_075, std::vector<double>(pitch, pitch + 2));
     removePropellerMass(t, "pitches", false);
     double err = 0, left = 0;
@@ -209,7 +209,7 @@ TEST(TmOps, RotationSenseFlipEqualsTheMirroredPropeller) {
     set.axial = true;
     set.pulse.record_widths = 20;
     auto toTm = [](const PointTM& pt) {
-        tm::TransferMatrixSet t;
+        whirl::tm::TransferMatrixSet t;
         t.resize(1, pt.freq.size());
         t.V = {pt.v};
         t.freq = pt.freq;

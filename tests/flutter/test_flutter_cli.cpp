@@ -305,8 +305,8 @@ TEST(FlutterCli, LongModelTextIsEmbedded) {
 namespace {
 using nastran::DmigMatrix;
 
-tm::TransferMatrixSet exportSampleTm() {
-    tm::TransferMatrixSet t;
+whirl::tm::TransferMatrixSet exportSampleTm() {
+    whirl::tm::TransferMatrixSet t;
     t.resize(2, 3);
     t.V = {50.0, 142.0};
     t.freq = {0.0, 7.5, 30.0};
@@ -342,7 +342,7 @@ TEST(FlutterCli, TmExportNastranEqualsTheTmFileAfterTheSameOps) {
     fs::remove_all(d / "tmm");
     fs::remove_all(d / "tmm2");
     const std::string tmf = (d / "sample.h5").string();
-    tm::writeTmFile(tmf, exportSampleTm());
+    whirl::tm::writeTmFile(tmf, exportSampleTm());
     const std::string axes = "0,1,0,0,0,1,1,0,0";  // structure x = y_P, y = z_P, z = x_P (after the x-y turn)
     for (const char* sub : {"tmm", "tmm2"}) {
         const RunResult r = runWhirl(fmt::format("tm export {} --nastran {} --units t-mm-s --turn-xy --axes {} --grid 1001 --refc 1500", tmf,
@@ -352,18 +352,18 @@ TEST(FlutterCli, TmExportNastranEqualsTheTmFileAfterTheSameOps) {
     }
     ASSERT_EQ(runWhirl(fmt::format("tm export {} --nastran {} --turn-xy --axes {} --grid 1001", tmf, (d / "si").string(), axes), d).code, 0);
     // the library: the same operations on the TM file
-    tm::TransferMatrixSet ref = tm::readTmFile(tmf), refSi = ref;
-    tm::convertUnits(ref, "t-mm-s");
-    for (tm::TransferMatrixSet* t : {&ref, &refSi}) {
-        tm::turnXY180(*t);
-        tm::rotateAxes(*t, {{{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}}, "test");
+    whirl::tm::TransferMatrixSet ref = whirl::tm::readTmFile(tmf), refSi = ref;
+    whirl::tm::convertUnits(ref, "t-mm-s");
+    for (whirl::tm::TransferMatrixSet* t : {&ref, &refSi}) {
+        whirl::tm::turnXY180(*t);
+        whirl::tm::rotateAxes(*t, {{{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}}, "test");
     }
     const json index = json::parse(slurp(d / "tmm" / "index.json"));
     ASSERT_EQ(index["files"].size(), 2u);
     EXPECT_EQ(index["units"], "t-mm-s");
     EXPECT_EQ(index["grid"], 1001);
     EXPECT_EQ(index["source"]["fnv1a"], hashText(slurp(tmf)));
-    const tm::UnitFactors uf = tm::unitFactorsToSi("t-mm-s");
+    const whirl::tm::UnitFactors uf = whirl::tm::unitFactorsToSi("t-mm-s");
     double worstTm = 0.0, worstSi = 0.0;
     for (std::size_t a = 0; a < 2; ++a) {
         const json& fj = index["files"][a];
@@ -430,7 +430,7 @@ TEST(FlutterCliPlumbing, HrExportNastranEqualsTheLibraryPathMatrices) {
     HouboltReedParams p = hrParamsFromPropellerFile(prop);
     p.rho = 1.255;
     const HouboltReedPropeller hr(p);
-    const tm::UnitFactors uf = tm::unitFactorsToSi("t-mm-s");
+    const whirl::tm::UnitFactors uf = whirl::tm::unitFactorsToSi("t-mm-s");
     double worst = 0.0;
     for (double V : {100.0, 142.0}) {
         const std::string name = fmt::format("dmig_V{:08.3f}.bdf", V);
@@ -452,7 +452,7 @@ TEST(FlutterCliPlumbing, HrExportNastranEqualsTheLibraryPathMatrices) {
 TEST(FlutterCli, NastranExportBadOptionsExitTwoNamingTheOption) {
     const fs::path d = tmpDir("nastran_bad");
     const std::string tmf = (d / "sample.h5").string();
-    tm::writeTmFile(tmf, exportSampleTm());
+    whirl::tm::writeTmFile(tmf, exportSampleTm());
     const std::string prop = kSource + "/models/propeller.yaml";
     const std::string out = (d / "out").string();
     fs::remove_all(out);
@@ -561,7 +561,7 @@ TEST(FlutterCli, CriticalSpeedOnExtrapolatedTmExitsThreeUnlessAccepted) {
     }
     const HouboltReedPropeller hr(hp);
     auto tmFile = [&](double f_max, const std::string& name) {
-        tm::TransferMatrixSet t;
+        whirl::tm::TransferMatrixSet t;
         std::size_t nf = static_cast<std::size_t>(std::lround(f_max / 0.25)) + 1;
         t.resize(151, nf);
         for (std::size_t iv = 0; iv < 151; ++iv) t.V[iv] = 2.0 * iv;
@@ -577,7 +577,7 @@ TEST(FlutterCli, CriticalSpeedOnExtrapolatedTmExitsThreeUnlessAccepted) {
         t.mass_removed = true;
         t.gyroscopic_included = false;
         const std::string p = (d / name).string();
-        tm::writeTmFile(p, t);
+        whirl::tm::writeTmFile(p, t);
         return p;
     };
     auto model = [&](const std::string& tm, const std::string& name, const std::string& extra) {

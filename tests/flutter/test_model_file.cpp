@@ -375,7 +375,7 @@ std::string tmModel(const std::string& tmfile, const std::string& extra) {
     return std::string(kStructure2) + "propellers:\n  - name: tm\n    model: tm\n    tm_file: " + tmfile + "\n" + extra + kHub2;
 }
 std::string writeTm(const std::string& name, const std::string& frame, const std::string& units, const std::string& rotation) {
-    tm::TransferMatrixSet t;
+    whirl::tm::TransferMatrixSet t;
     t.resize(2, 3);
     t.V = {28.4, 142.0};
     t.freq = {0.0, 15.0, 30.0};
@@ -386,7 +386,7 @@ std::string writeTm(const std::string& name, const std::string& frame, const std
     t.rho = 1.255;
     t.mass_removed = true;  // the structure carries the propeller mass (issue 10 §2 check)
     const std::string p = (tmpDir() / name).string();
-    tm::writeTmFile(p, t);
+    whirl::tm::writeTmFile(p, t);
     return p;
 }
 }  // namespace

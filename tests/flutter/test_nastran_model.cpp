@@ -233,11 +233,11 @@ const char* kNodeAxesXAftZUp = "    node_axes: [[-1, 0, 0], [0, -1, 0], [0, 0, 1
 
 // A TM of the Houbolt-Reed propeller of the tests (SI, frame P, mass removed: HR carries no mass), sampled
 // in V and frequency; H is affine in omega, so the frequency spline is exact.
-tm::TransferMatrixSet hrTm() {
+whirl::tm::TransferMatrixSet hrTm() {
     HouboltReedParams p = testParams();
     p.rho = 1.255;
     const HouboltReedPropeller hr(p);
-    tm::TransferMatrixSet t;
+    whirl::tm::TransferMatrixSet t;
     const std::vector<double> V = speedList(20.0, 200.0, 10), f = speedList(0.0, 30.0, 31);
     t.resize(V.size(), f.size());
     t.V = V;
@@ -278,10 +278,10 @@ TEST(NastranModel, TmmXAftZUpPylonEqualsTheSiFramePModel) {
                         std::abs(b.flutter_points[0].V - a.flutter_points[0].V) / a.flutter_points[0].V);
     }
     // TM propeller: the SI TM on the inline SI model vs its t-mm-s conversion (common TM ops) on the NASTRAN model
-    tm::TransferMatrixSet t = hrTm();
-    tm::writeTmFile((dir / "tm_si.h5").string(), t);
-    tm::convertUnits(t, "t-mm-s");
-    tm::writeTmFile((dir / "tm_tmm.h5").string(), t);
+    whirl::tm::TransferMatrixSet t = hrTm();
+    whirl::tm::writeTmFile((dir / "tm_si.h5").string(), t);
+    whirl::tm::convertUnits(t, "t-mm-s");
+    whirl::tm::writeTmFile((dir / "tm_tmm.h5").string(), t);
     std::string siText = readText(std::string(WHIRL_SOURCE_DIR) + "/models/2dof.yaml");
     const auto at = siText.find("    model: hr\n"), end = siText.find("    hub_modes:");
     ASSERT_NE(at, std::string::npos);

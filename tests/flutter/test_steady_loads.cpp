@@ -58,8 +58,8 @@ fs::path dir() {
     return d;
 }
 
-tm::TransferMatrixSet sampleTm(bool with_trim, const std::string& rotation = "minus_x") {
-    tm::TransferMatrixSet t = test::sampleTm({100.0, 140.0});
+whirl::tm::TransferMatrixSet sampleTm(bool with_trim, const std::string& rotation = "minus_x") {
+    whirl::tm::TransferMatrixSet t = test::sampleTm({100.0, 140.0});
     t.rotation = rotation;
     if (with_trim) {
         t.trim_pitch_075 = {0.6, 0.7};
@@ -70,9 +70,9 @@ tm::TransferMatrixSet sampleTm(bool with_trim, const std::string& rotation = "mi
     }
     return t;
 }
-std::string write(const std::string& name, const tm::TransferMatrixSet& t) {
+std::string write(const std::string& name, const whirl::tm::TransferMatrixSet& t) {
     const std::string p = (dir() / name).string();
-    tm::writeTmFile(p, t);
+    whirl::tm::writeTmFile(p, t);
     return p;
 }
 std::string model(const std::string& tmfile, const std::string& extra) {
@@ -147,7 +147,7 @@ TEST(SteadyLoads, ModelFileAddsTheTermFromTheTmTrim) {
 TEST(SteadyLoads, MissingTrimOrWrongModelIsAnInputError) {
     const std::string bare = write("no_trim.h5", sampleTm(false));
     expectInputError(model(bare, "    steady_loads: gimbal_pitch_yaw\n"), "propellers[0].steady_loads", "records no trim torque");
-    tm::TransferMatrixSet nan = sampleTm(true);
+    whirl::tm::TransferMatrixSet nan = sampleTm(true);
     nan.trim_torque[1] = std::numeric_limits<double>::quiet_NaN();
     const std::string nanf = write("nan_trim.h5", nan);
     expectInputError(model(nanf, "    steady_loads: gimbal_pitch_yaw\n"), "propellers[0].steady_loads", "no trim torque at V = 140");

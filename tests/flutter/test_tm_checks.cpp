@@ -31,10 +31,10 @@ fs::path dir() {
     return d;
 }
 
-tm::TransferMatrixSet sampleTm() { return test::sampleTm({28.4, 142.0}); }
-std::string write(const std::string& name, const tm::TransferMatrixSet& t) {
+whirl::tm::TransferMatrixSet sampleTm() { return test::sampleTm({28.4, 142.0}); }
+std::string write(const std::string& name, const whirl::tm::TransferMatrixSet& t) {
     const std::string p = (dir() / name).string();
-    tm::writeTmFile(p, t);
+    whirl::tm::writeTmFile(p, t);
     return p;
 }
 std::string model(const std::string& tmfile, const std::string& extra, double rho = 1.255) {
@@ -71,7 +71,7 @@ TEST(TmChecks, AcceptedTmRecordsEveryCheck) {
 }
 
 TEST(TmChecks, PropellerMassAgainstTheStructure) {
-    tm::TransferMatrixSet withMass = sampleTm();
+    whirl::tm::TransferMatrixSet withMass = sampleTm();
     withMass.mass_removed = false;
     const std::string wm = write("with_mass.h5", withMass), nm = write("no_mass.h5", sampleTm());
     expectInputError(model(wm, ""), "propellers[0].tm_file",
@@ -90,7 +90,7 @@ TEST(TmChecks, AirDensityOfTheTmAndTheRun) {
     expectInputError(model(good, "", 1.225), "propellers[0].tm_file",
                      {"identified at rho = 1.255 kg/m^3", "flutter.rho = 1.225 kg/m^3", "allow_rho_mismatch"});
     // within 1e-9 relative: accepted; beyond with the opt-in key: accepted, recorded and warned
-    tm::TransferMatrixSet t = sampleTm();
+    whirl::tm::TransferMatrixSet t = sampleTm();
     t.rho = 1.255 * (1 + 5e-10);
     EXPECT_NO_THROW(parseModalModelText(model(write("rho_close.h5", t), ""), (dir() / "m.yaml").string()));
     const ModalModelFile f = parseModalModelText(model(good, "    allow_rho_mismatch: true\n", 1.225), (dir() / "m.yaml").string());
@@ -99,26 +99,26 @@ TEST(TmChecks, AirDensityOfTheTmAndTheRun) {
 }
 
 TEST(TmChecks, RotationFrameAndUnitsAgainstTheAttachment) {
-    tm::TransferMatrixSet t = sampleTm();
+    whirl::tm::TransferMatrixSet t = sampleTm();
     const std::string minus = write("minus.h5", t);
     expectInputError(model(minus, "    rotation: plus_x\n"), "propellers[0].rotation", {"rotation sense is 'minus_x'"});
-    tm::flipRotationSense(t);  // the common op: the file now rotates plus_x and matches
+    whirl::tm::flipRotationSense(t);  // the common op: the file now rotates plus_x and matches
     const std::string plus = write("plus.h5", t);
     const ModalModelFile f = parseModalModelText(model(plus, "    rotation: plus_x\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(f.propellers[0], "rotation: 'plus_x' = the attachment's rotation"));
-    tm::TransferMatrixSet r = sampleTm();
-    tm::turnXY180(r);
+    whirl::tm::TransferMatrixSet r = sampleTm();
+    whirl::tm::turnXY180(r);
     expectInputError(model(write("turned.h5", r), ""), "propellers[0].tm_file", {"frame 'P rotated: x and y turned", "tm_frame 'P'"});
-    tm::TransferMatrixSet u = sampleTm();
-    tm::convertUnits(u, "t-mm-s");
+    whirl::tm::TransferMatrixSet u = sampleTm();
+    whirl::tm::convertUnits(u, "t-mm-s");
     expectInputError(model(write("tmm.h5", u), ""), "propellers[0].tm_file", {"units 't-mm-s' do not match the attachment's tm_units 'SI'"});
 }
 
 TEST(TmChecks, LoaderMaskAndUnitsAreTheCommonOps) {
     // the loaded TM (masked by the attachment, t-mm-s converted back) equals `whirl tm`'s operations on the set
-    tm::TransferMatrixSet t = sampleTm(), ref = sampleTm();
-    tm::convertUnits(t, "t-mm-s");
-    tm::applyMask(ref, 3);
+    whirl::tm::TransferMatrixSet t = sampleTm(), ref = sampleTm();
+    whirl::tm::convertUnits(t, "t-mm-s");
+    whirl::tm::applyMask(ref, 3);
     const ModalModelFile f =
         parseModalModelText(model(write("tmm_mask.h5", t), "    tm_units: t-mm-s\n    mask: mask3\n"), (dir() / "m.yaml").string());
     const Mat6c H = f.propellers[0].aero_model->H(142.0, 2.0 * kPi * 15.0);
@@ -134,7 +134,7 @@ TEST(TmChecks, LoaderMaskAndUnitsAreTheCommonOps) {
 // the original (a similarity transform of the flutter matrix), here with a TM tabulated from Houbolt-Reed.
 TEST(TmChecks, MirroredCounterRotatingPropellerFromTheSameTm) {
     const HouboltReedPropeller hr(test::testBlade(RotationSense::MinusX, LiftLag::None));
-    tm::TransferMatrixSet t;
+    whirl::tm::TransferMatrixSet t;
     const std::vector<double> V = {60, 90, 120, 150, 180, 210}, f = {0, 4, 8, 10, 12, 14, 16, 20, 25, 30};
     t.resize(V.size(), f.size());
     t.V = V;
@@ -150,8 +150,8 @@ TEST(TmChecks, MirroredCounterRotatingPropellerFromTheSameTm) {
     t.rho = 1.255;
     t.mass_removed = true;
     const std::string minus = write("hr_minus.h5", t);
-    tm::TransferMatrixSet flipped = t;
-    tm::flipRotationSense(flipped);
+    whirl::tm::TransferMatrixSet flipped = t;
+    whirl::tm::flipRotationSense(flipped);
     const std::string plus = write("hr_plus.h5", flipped);
 
     const std::string m = (dir() / "m.yaml").string();
@@ -184,11 +184,11 @@ TEST(TmChecks, MirroredCounterRotatingPropellerFromTheSameTm) {
 }
 
 // One V-interpolation rule: the flutter loader's tabulated propeller equals `whirl tm interpolate`
-// (tm::interpolateV) at every speed, below the first speed (line to zero, or the (V/V_min)^2 scaling), between the
+// (whirl::tm::interpolateV) at every speed, below the first speed (line to zero, or the (V/V_min)^2 scaling), between the
 // speeds and above them with extrapolation, also for a TM of one speed (linear from zero, not held constant).
 TEST(TmChecks, TabulatedPropellerInterpolatesInVAsTheTmOperation) {
     for (const std::vector<double>& Vs : {std::vector<double>{28.4, 142.0}, std::vector<double>{100.0}}) {
-        const tm::TransferMatrixSet t = test::sampleTm(Vs);
+        const whirl::tm::TransferMatrixSet t = test::sampleTm(Vs);
         std::vector<std::vector<Mat6c>> H(t.nV(), std::vector<Mat6c>(t.nf()));
         for (std::size_t iv = 0; iv < t.nV(); ++iv)
             for (std::size_t jf = 0; jf < t.nf(); ++jf)
@@ -200,7 +200,7 @@ TEST(TmChecks, TabulatedPropellerInterpolatesInVAsTheTmOperation) {
             o.allow_v_extrapolation = true;
             const TabulatedPropeller p(t.V, t.freq, H, o);
             const std::vector<double> v = {0.0, 10.0, 28.4, 60.0, 100.0, 142.0, 170.0};
-            const tm::TransferMatrixSet ref = tm::interpolateV(t, v, quadratic, true);
+            const whirl::tm::TransferMatrixSet ref = whirl::tm::interpolateV(t, v, quadratic, true);
             for (std::size_t n = 0; n < v.size(); ++n)
                 for (std::size_t jf = 0; jf < t.nf(); ++jf) {
                     const Mat6c Hp = p.H(v[n], 2 * kPi * t.freq[jf]);
@@ -220,7 +220,7 @@ TEST(TmChecks, TabulatedPropellerInterpolatesInVAsTheTmOperation) {
 // such trims) is never used by a flutter solve without the attachment's explicit key accept_unconverged_trim: true;
 // with it the speeds are named in the checks and the warnings.
 TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
-    tm::TransferMatrixSet t = sampleTm();
+    whirl::tm::TransferMatrixSet t = sampleTm();
     t.trim_converged = {1.0, 0.0};
     const std::string f = write("unconverged_trim.h5", t);
     expectInputError(model(f, ""), "propellers[0].tm_file",
@@ -239,21 +239,21 @@ TEST(TmChecks, UnconvergedTrimNeedsTheExplicitKey) {
 // A vacuum TM (rho = 0: the propeller's mass and inertia terms only) is a valid TM file; attached to a flutter run in
 // air it is a density mismatch like any other (the aerodynamic part is missing), refused unless allowed.
 TEST(TmChecks, VacuumTmInARunInAir) {
-    tm::TransferMatrixSet t = sampleTm();
+    whirl::tm::TransferMatrixSet t = sampleTm();
     t.rho = 0.0;
     const std::string f = write("vacuum.h5", t);
-    EXPECT_EQ(tm::readTmFile(f).rho, 0.0);
+    EXPECT_EQ(whirl::tm::readTmFile(f).rho, 0.0);
     expectInputError(model(f, ""), "propellers[0].tm_file", {"identified at rho = 0 kg/m^3", "allow_rho_mismatch"});
     const ModalModelFile ok = parseModalModelText(model(f, "    allow_rho_mismatch: true\n"), (dir() / "m.yaml").string());
     EXPECT_TRUE(hasCheck(ok.propellers[0], "rho_kg_m3: 0 differs from flutter.rho 1.255 (allow_rho_mismatch: true)"));
 }
 
-// The identification's warnings about its inputs (operations prefixed tm::kInputWarning, propeller/plausibility.hpp) are
+// The identification's warnings about its inputs (operations prefixed whirl::tm::kInputWarning, propeller/plausibility.hpp) are
 // repeated among the attachment's input warnings (flutter.json), naming the TM file.
 TEST(TmChecks, InputWarningsOfTheIdentificationAreRepeated) {
-    tm::TransferMatrixSet t = sampleTm();
+    whirl::tm::TransferMatrixSet t = sampleTm();
     t.operations = {"identify rigid windmill V 28.4..142 m/s (2 speeds)",
-                    std::string(tm::kInputWarning) + "p.yaml: key 'propeller.omega': the helical tip Mach number is 5.93"};
+                    std::string(whirl::tm::kInputWarning) + "p.yaml: key 'propeller.omega': the helical tip Mach number is 5.93"};
     const ModalModelFile f = parseModalModelText(model(write("warned.h5", t), ""), (dir() / "m.yaml").string());
     ASSERT_EQ(f.propellers[0].input_warnings.size(), 1u);
     EXPECT_NE(f.propellers[0].input_warnings[0].find("warned.h5: input warning: p.yaml: key 'propeller.omega'"), std::string::npos)

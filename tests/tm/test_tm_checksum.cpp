@@ -26,8 +26,8 @@ std::string path(const std::string& name) {
     fs::create_directories(d);
     return (d / name).string();
 }
-tm::TransferMatrixSet sample() {
-    tm::TransferMatrixSet t;
+whirl::tm::TransferMatrixSet sample() {
+    whirl::tm::TransferMatrixSet t;
     t.resize(2, 2);
     t.V = {50.0, 100.0};
     t.freq = {0.0, 10.0};
@@ -72,7 +72,7 @@ void deleteAttr(const std::string& file, const char* name) {
 }
 void expectRejected(const std::string& file, const std::string& needle) {
     try {
-        tm::readTmFile(file);
+        whirl::tm::readTmFile(file);
         ADD_FAILURE() << "no exception for " << file;
     } catch (const Error& e) {
         const std::string w = e.what();
@@ -84,8 +84,8 @@ void expectRejected(const std::string& file, const std::string& needle) {
 
 TEST(TmChecksum, ChangedAttributesAreDetected) {
     const std::string p = path("base.h5");
-    tm::writeTmFile(p, sample());
-    EXPECT_EQ(tm::readTmFile(p).checksum_scope, "all");
+    whirl::tm::writeTmFile(p, sample());
+    EXPECT_EQ(whirl::tm::readTmFile(p).checksum_scope, "all");
     const std::string a = path("rho.h5"), b = path("mass.h5"), c = path("rotation.h5"), d = path("omega.h5");
     for (const auto& q : {a, b, c, d}) fs::copy_file(p, q, fs::copy_options::overwrite_existing);
     setNumber(a, "rho_kg_m3", 1.225);
@@ -94,7 +94,7 @@ TEST(TmChecksum, ChangedAttributesAreDetected) {
     setNumber(d, "omega_rad_s", 150.0);
     for (const auto& q : {a, b, c, d}) expectRejected(q, "checksum does not match the data and attributes it covers");
     // H_checksum alone would not have seen them: it still matches
-    EXPECT_EQ(tm::hChecksum(sample().H), tm::hChecksum(sample().H));
+    EXPECT_EQ(whirl::tm::hChecksum(sample().H), whirl::tm::hChecksum(sample().H));
 }
 
 // a format-1 file as Whirl wrote it before the `checksum` attribute (H_checksum only)
@@ -106,17 +106,17 @@ void makeFormat1WithoutChecksum(const std::string& p) {
 
 TEST(TmChecksum, OlderFilesWithoutTheChecksumAreReadWithHOnly) {
     const std::string p = path("old.h5");
-    tm::writeTmFile(p, sample());
+    whirl::tm::writeTmFile(p, sample());
     makeFormat1WithoutChecksum(p);
-    const tm::TransferMatrixSet t = tm::readTmFile(p);
+    const whirl::tm::TransferMatrixSet t = whirl::tm::readTmFile(p);
     EXPECT_EQ(t.checksum_scope, "H");
     EXPECT_EQ(t.rho, 1.255);
     // a format-1 file with the format-1 checksum (without the orders and the sign) is verified as before
     const std::string q = path("old_full.h5");
-    tm::writeTmFile(q, sample());
+    whirl::tm::writeTmFile(q, sample());
     setNumber(q, "format_version", 1.0);
-    setText(q, "checksum", tm::dataChecksum(sample(), 1));
-    EXPECT_EQ(tm::readTmFile(q).checksum_scope, "all");
+    setText(q, "checksum", whirl::tm::dataChecksum(sample(), 1));
+    EXPECT_EQ(whirl::tm::readTmFile(q).checksum_scope, "all");
     setNumber(q, "rho_kg_m3", 1.225);
     expectRejected(q, "checksum does not match the data and attributes it covers");
 }
@@ -125,21 +125,21 @@ TEST(TmChecksum, OlderFilesWithoutTheChecksumAreReadWithHOnly) {
 // propeller mass left in (mass_removed = 0 changed to 1) and a forged density passed. A format-2 file without
 // checksum or trim_checksum is rejected; load_sign (what H means) is covered.
 TEST(TmChecksum, Format2FilesMustCarryTheirWholeProtection) {
-    tm::TransferMatrixSet withMass = sample();
+    whirl::tm::TransferMatrixSet withMass = sample();
     withMass.mass_removed = false;
     const std::string p = path("forged.h5");
-    tm::writeTmFile(p, withMass);
-    ASSERT_EQ(tm::readTmFile(p).checksum_scope, "all");
+    whirl::tm::writeTmFile(p, withMass);
+    ASSERT_EQ(whirl::tm::readTmFile(p).checksum_scope, "all");
     deleteAttr(p, "checksum");
     setNumber(p, "mass_removed", 1.0);
     setNumber(p, "rho_kg_m3", 1.5 * 1.255);
     expectRejected(p, "attribute 'checksum' is missing: a format-2 file carries it");
     const std::string q = path("no_trim_checksum.h5");
-    tm::writeTmFile(q, sample());
+    whirl::tm::writeTmFile(q, sample());
     deleteAttr(q, "trim_checksum");
     expectRejected(q, "attribute 'trim_checksum' is missing");
     const std::string r = path("load_sign.h5");
-    tm::writeTmFile(r, sample());
+    whirl::tm::writeTmFile(r, sample());
     setText(r, "load_sign", "loads on the propeller by the hub");
     expectRejected(r, "checksum does not match the data and attributes it covers");
 }
@@ -148,27 +148,27 @@ TEST(TmChecksum, AttributesAreRangeChecked) {
     for (auto [name, value] : std::vector<std::pair<const char*, double>>{
              {"rho_kg_m3", NAN}, {"rho_kg_m3", -1.0}, {"k_scale", 0.0}, {"m_scale", -2.0}, {"omega_rad_s", 0.0}, {"f_max_hz", -1.0}}) {
         const std::string p = path(std::string("range_") + name + ".h5");
-        tm::writeTmFile(p, sample());
+        whirl::tm::writeTmFile(p, sample());
         makeFormat1WithoutChecksum(p);  // an older file: only the range check can catch it
         setNumber(p, name, value);
         expectRejected(p, std::string("attribute ") + name + " must be finite and");
     }
     const std::string p = path("mass_flag.h5");
-    tm::writeTmFile(p, sample());
+    whirl::tm::writeTmFile(p, sample());
     setNumber(p, "mass_removed", 0.5);
     expectRejected(p, "attribute mass_removed must be 0 or 1");
     const std::string u = path("units.h5");
-    tm::writeTmFile(u, sample());
+    whirl::tm::writeTmFile(u, sample());
     makeFormat1WithoutChecksum(u);
     setText(u, "units", "kg-m-s");
     expectRejected(u, "attribute units must be SI or t-mm-s");
     // and on writing (rho = 0 is a vacuum TM: valid, tests/test_identify.cpp)
-    tm::TransferMatrixSet t = sample();
+    whirl::tm::TransferMatrixSet t = sample();
     t.rho = -1.0;
-    EXPECT_THROW(tm::writeTmFile(path("w.h5"), t), Error);
+    EXPECT_THROW(whirl::tm::writeTmFile(path("w.h5"), t), Error);
     t = sample();
     t.k_scale = -1.0;
-    EXPECT_THROW(tm::writeTmFile(path("w.h5"), t), Error);
+    EXPECT_THROW(whirl::tm::writeTmFile(path("w.h5"), t), Error);
 }
 
 // String attributes as other tools write them: numpy/h5py fixed-length strings are null-padded without a
@@ -176,9 +176,9 @@ TEST(TmChecksum, AttributesAreRangeChecked) {
 // last character was lost before). The attribute `trim_law` is not covered by the checksum, so the file stays valid.
 TEST(TmChecksum, StringAttributesOfOtherToolsReadWhole) {
     const std::string f = path("strpad.h5");
-    tm::TransferMatrixSet t = sample();
+    whirl::tm::TransferMatrixSet t = sample();
     t.trim_law = "placeholder";
-    tm::writeTmFile(f, t);
+    whirl::tm::writeTmFile(f, t);
     const std::string v = "windmill";
     {
         hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -195,7 +195,7 @@ TEST(TmChecksum, StringAttributesOfOtherToolsReadWhole) {
         H5Tclose(type);
         H5Fclose(h);
     }
-    EXPECT_EQ(tm::readTmFile(f).trim_law, v);
+    EXPECT_EQ(whirl::tm::readTmFile(f).trim_law, v);
     {
         hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
         ASSERT_GE(h, 0);
@@ -211,7 +211,7 @@ TEST(TmChecksum, StringAttributesOfOtherToolsReadWhole) {
         H5Tclose(type);
         H5Fclose(h);
     }
-    EXPECT_EQ(tm::readTmFile(f).trim_law, v);
+    EXPECT_EQ(whirl::tm::readTmFile(f).trim_law, v);
 }
 
 // A FIFO given as a TM file is refused at once (it used to block in the HDF5 open).
@@ -226,10 +226,10 @@ TEST(TmChecksum, FifoIsRefused) {
 // read back whole (writing it used to fail after the computation).
 TEST(TmChecksum, LongModelTextRoundTrips) {
     const std::string f = path("longtext.h5");
-    tm::TransferMatrixSet t = sample();
+    whirl::tm::TransferMatrixSet t = sample();
     while (t.model_text.size() < 200000) t.model_text += "# a long propeller file: comment line to pass the 64 KiB limit\n";
-    tm::writeTmFile(f, t);
-    EXPECT_EQ(tm::readTmFile(f).model_text, t.model_text);
+    whirl::tm::writeTmFile(f, t);
+    EXPECT_EQ(whirl::tm::readTmFile(f).model_text, t.model_text);
 }
 
 // A dataset whose header declares far more numbers than the file holds (found by fuzz_tm_file: a small file made
@@ -237,7 +237,7 @@ TEST(TmChecksum, LongModelTextRoundTrips) {
 // generic dataset reader; a real file of the same shape still reads.
 TEST(TmChecksum, DatasetDeclaringMoreThanTheFileHoldsIsAnError) {
     const std::string f = path("huge_decl.h5");
-    tm::writeTmFile(f, sample());
+    whirl::tm::writeTmFile(f, sample());
     {
         hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
         ASSERT_GE(h, 0);
@@ -254,7 +254,7 @@ TEST(TmChecksum, DatasetDeclaringMoreThanTheFileHoldsIsAnError) {
         H5Fclose(h);
     }
     try {
-        tm::readTmFile(f);
+        whirl::tm::readTmFile(f);
         ADD_FAILURE() << "an unwritten dataset was read";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("dataset 'H_re' declares 144 numbers"), std::string::npos) << e.what();
@@ -267,23 +267,23 @@ TEST(TmChecksum, DatasetDeclaringMoreThanTheFileHoldsIsAnError) {
         EXPECT_NE(std::string(e.what()).find("declares 50000000 numbers"), std::string::npos) << e.what();
     }
     const std::string g = path("normal.h5");
-    tm::writeTmFile(g, sample());
-    EXPECT_NO_THROW(tm::readTmFile(g));
+    whirl::tm::writeTmFile(g, sample());
+    EXPECT_NO_THROW(whirl::tm::readTmFile(g));
 }
 
 // The trim datasets (the steady-load term of the flutter equation uses trim/torque) are protected by
 // `trim_checksum`: a torque changed after writing is detected; a format-1 file without the attribute (written
 // before it) is read with trim_checksum_verified = false.
 TEST(TmChecksum, TrimTorqueIsProtected) {
-    tm::TransferMatrixSet t = sample();
+    whirl::tm::TransferMatrixSet t = sample();
     t.trim_pitch_075 = {0.6, 0.7};
     t.trim_thrust = {400.0, -200.0};
     t.trim_torque = {2900.0, 3100.0};
     t.trim_power = {2900.0 * 168.3, 3100.0 * 168.3};
     t.trim_converged = {1.0, 1.0};
     const std::string f = path("trim.h5");
-    tm::writeTmFile(f, t);
-    EXPECT_TRUE(tm::readTmFile(f).trim_checksum_verified);
+    whirl::tm::writeTmFile(f, t);
+    EXPECT_TRUE(whirl::tm::readTmFile(f).trim_checksum_verified);
     {
         hid_t h = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
         ASSERT_GE(h, 0);
@@ -296,11 +296,11 @@ TEST(TmChecksum, TrimTorqueIsProtected) {
     }
     expectRejected(f, "trim_checksum does not match");
     const std::string g = path("trim_old.h5");
-    tm::writeTmFile(g, t);
+    whirl::tm::writeTmFile(g, t);
     setNumber(g, "format_version", 1.0);
     deleteAttr(g, "trim_checksum");
-    setText(g, "checksum", tm::dataChecksum(t, 1));
-    const tm::TransferMatrixSet old = tm::readTmFile(g);
+    setText(g, "checksum", whirl::tm::dataChecksum(t, 1));
+    const whirl::tm::TransferMatrixSet old = whirl::tm::readTmFile(g);
     EXPECT_FALSE(old.trim_checksum_verified);
     EXPECT_EQ(old.trim_torque, t.trim_torque);
 }

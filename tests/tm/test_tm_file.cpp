@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double kMarker = 1234.5678125;  // a value whose bytes are found in the file (altered-data test)
 
-tm::TransferMatrixSet sample() {
-    tm::TransferMatrixSet t;
+whirl::tm::TransferMatrixSet sample() {
+    whirl::tm::TransferMatrixSet t;
     t.resize(3, 5);
     t.V = {28.4, 85.2, 142.0};
     t.freq = {0.0, 0.6, 1.2, 15.0, 30.0};
@@ -87,10 +87,10 @@ void expectRejected(F f, const std::string& path, const std::string& needle) {
 
 TEST(TmFile, RoundTripIsExact) {
     const std::string p = tmpPath("roundtrip.h5");
-    const tm::TransferMatrixSet a = sample();
-    tm::writeTmFile(p, a);
+    const whirl::tm::TransferMatrixSet a = sample();
+    whirl::tm::writeTmFile(p, a);
     EXPECT_FALSE(fs::exists(p + ".tmp." + std::to_string(::getpid())));  // atomic: no temp file left
-    const tm::TransferMatrixSet b = tm::readTmFile(p);
+    const whirl::tm::TransferMatrixSet b = whirl::tm::readTmFile(p);
     EXPECT_EQ(b.V, a.V);
     EXPECT_EQ(b.freq, a.freq);
     ASSERT_EQ(b.H.size(), a.H.size());
@@ -135,19 +135,19 @@ TEST(TmFile, RoundTripIsExact) {
 TEST(TmFile, RejectsAFileThatIsNotHdf5) {
     const std::string p = tmpPath("text.h5");
     std::ofstream(p) << "V, freq\n1, 2\n";
-    expectRejected([&] { tm::readTmFile(p); }, p, "not an HDF5 file");
-    expectRejected([&] { tm::readTmFile(p + ".missing"); }, p + ".missing", "cannot open");
+    expectRejected([&] { whirl::tm::readTmFile(p); }, p, "not an HDF5 file");
+    expectRejected([&] { whirl::tm::readTmFile(p + ".missing"); }, p + ".missing", "cannot open");
 }
 
 TEST(TmFile, RejectsATruncatedFile) {
     const std::string p = tmpPath("full.h5"), q = tmpPath("truncated.h5");
-    tm::writeTmFile(p, sample());
+    whirl::tm::writeTmFile(p, sample());
     std::ifstream in(p, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 4000u);
     for (std::size_t keep : {bytes.size() / 2, bytes.size() - 64, std::size_t(600)}) {
         std::ofstream(q, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(keep));
-        expectRejected([&] { tm::readTmFile(q); }, q, "not a valid Whirl TM file");
+        expectRejected([&] { whirl::tm::readTmFile(q); }, q, "not a valid Whirl TM file");
     }
 }
 
@@ -155,12 +155,12 @@ TEST(TmFile, RejectsAnHdf5FileWhirlDidNotWrite) {
     const std::string p = tmpPath("foreign.h5");
     // right dataset names and shapes, but no Whirl format attribute
     h5::writeFile(p, {{"V", {1}, {10.0}}, {"freq", {1}, {1.0}}}, {{"frame", "P"}});
-    expectRejected([&] { tm::readTmFile(p); }, p, "was not written by Whirl");
+    expectRejected([&] { whirl::tm::readTmFile(p); }, p, "was not written by Whirl");
 }
 
 TEST(TmFile, RejectsAlteredData) {
     const std::string p = tmpPath("altered.h5");
-    tm::writeTmFile(p, sample());
+    whirl::tm::writeTmFile(p, sample());
     std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     char pat[sizeof(double)];
@@ -171,20 +171,20 @@ TEST(TmFile, RejectsAlteredData) {
     f.seekp(static_cast<std::streamoff>(pos));
     f.write(reinterpret_cast<const char*>(&other), sizeof other);
     f.close();
-    expectRejected([&] { tm::readTmFile(p); }, p, "H_checksum does not match");
+    expectRejected([&] { whirl::tm::readTmFile(p); }, p, "H_checksum does not match");
 }
 
 TEST(TmFile, WriterValidatesAndLeavesNothingBehind) {
-    tm::TransferMatrixSet t = sample();
+    whirl::tm::TransferMatrixSet t = sample();
     t.V = {28.4, 20.0, 142.0};
     const std::string p = tmpPath("bad.h5");
-    expectRejected([&] { tm::writeTmFile(p, t); }, p, "V must increase strictly");
+    expectRejected([&] { whirl::tm::writeTmFile(p, t); }, p, "V must increase strictly");
     EXPECT_FALSE(fs::exists(p));
     t = sample();
     t.H.pop_back();
-    expectRejected([&] { tm::writeTmFile(p, t); }, p, "H has");
+    expectRejected([&] { whirl::tm::writeTmFile(p, t); }, p, "H has");
     const std::string nodir = tmpPath("no/such/dir/x.h5");
-    expectRejected([&] { tm::writeTmFile(nodir, sample()); }, nodir, "cannot create");
+    expectRejected([&] { whirl::tm::writeTmFile(nodir, sample()); }, nodir, "cannot create");
     EXPECT_FALSE(fs::exists(nodir));
 }
 
@@ -222,7 +222,7 @@ TEST(TmFile, StoredFuzzInputsAreRejectedWithoutACrash) {
         const bool crasher = e.path().filename().string().rfind("crash-", 0) == 0;
         crashers += crasher ? 1 : 0;
         try {
-            (void)tm::readTmFile(f);
+            (void)whirl::tm::readTmFile(f);
             EXPECT_FALSE(crasher) << f << " reads as a TM file";
         } catch (const Error& err) {
             EXPECT_EQ(std::string(err.what()).rfind(f + ": ", 0), 0u) << err.what();
@@ -239,11 +239,11 @@ TEST(TmFile, StoredFuzzInputsAreRejectedWithoutACrash) {
 
 TEST(TmFile, IsTmFileKnowsWhirlsTmFiles) {
     const std::string p = tmpPath("is_tm.h5"), other = tmpPath("other.h5"), text = tmpPath("text.h5");
-    tm::writeTmFile(p, sample());
+    whirl::tm::writeTmFile(p, sample());
     h5::writeFile(other, {{"V", {1}, {1.0}}}, {{"format", "something-else"}});
     std::ofstream(text) << "not HDF5\n";
-    EXPECT_TRUE(tm::isTmFile(p));
-    EXPECT_FALSE(tm::isTmFile(other));
-    EXPECT_FALSE(tm::isTmFile(text));
-    EXPECT_FALSE(tm::isTmFile(tmpPath("missing.h5")));
+    EXPECT_TRUE(whirl::tm::isTmFile(p));
+    EXPECT_FALSE(whirl::tm::isTmFile(other));
+    EXPECT_FALSE(whirl::tm::isTmFile(text));
+    EXPECT_FALSE(whirl::tm::isTmFile(tmpPath("missing.h5")));
 }

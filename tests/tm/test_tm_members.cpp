@@ -36,21 +36,21 @@ std::string tmpPath(const std::string& name) {
 }
 
 // A valid set (2 speeds, 3 frequencies) whose every member holds a value of its own, different from its default.
-tm::TransferMatrixSet distinctSet() {
-    tm::TransferMatrixSet t;
+whirl::tm::TransferMatrixSet distinctSet() {
+    whirl::tm::TransferMatrixSet t;
     t.resize(2, 3);
     t.V = {20.0, 60.0};
     t.freq = {0.5, 3.0, 12.0};
     for (std::size_t k = 0; k < t.H.size(); ++k) t.H[k] = {0.25 * static_cast<double>(k) - 3.0, 1.0 / (1.0 + static_cast<double>(k))};
     int n = 0;
-    tm::TransferMatrixSet::members(t, [&](const tm::Member& m, auto& v) {
+    whirl::tm::TransferMatrixSet::members(t, [&](const whirl::tm::Member& m, auto& v) {
         using T = std::decay_t<decltype(v)>;
         ++n;
-        if (m.store == tm::Store::Data || m.store == tm::Store::ReadResult) return;
+        if (m.store == whirl::tm::Store::Data || m.store == whirl::tm::Store::ReadResult) return;
         if constexpr (std::is_same_v<T, std::vector<double>>) {
             v = {0.125 * n, -0.5 * n};
         } else if constexpr (std::is_same_v<T, std::string>) {
-            if (m.rule == tm::Rule::OneOf) {
+            if (m.rule == whirl::tm::Rule::OneOf) {
                 const std::string c = m.choices;
                 v = c.substr(c.rfind('|') == std::string::npos ? 0 : c.rfind('|') + 1);  // the last choice
             } else {
@@ -71,9 +71,9 @@ tm::TransferMatrixSet distinctSet() {
 }
 
 // Each member as a text ({:.17g}: exact), by its name.
-std::map<std::string, std::string> texts(const tm::TransferMatrixSet& t) {
+std::map<std::string, std::string> texts(const whirl::tm::TransferMatrixSet& t) {
     std::map<std::string, std::string> out;
-    tm::TransferMatrixSet::members(t, [&](const tm::Member& m, const auto& v) {
+    whirl::tm::TransferMatrixSet::members(t, [&](const whirl::tm::Member& m, const auto& v) {
         using T = std::decay_t<decltype(v)>;
         std::string s;
         if constexpr (std::is_same_v<T, std::vector<double>>) {
@@ -94,35 +94,35 @@ std::map<std::string, std::string> texts(const tm::TransferMatrixSet& t) {
 
 std::size_t tableMembers() {
     std::size_t n = 0;
-    const tm::TransferMatrixSet t;
-    tm::TransferMatrixSet::members(t, [&](const tm::Member&, const auto&) { ++n; });
+    const whirl::tm::TransferMatrixSet t;
+    whirl::tm::TransferMatrixSet::members(t, [&](const whirl::tm::Member&, const auto&) { ++n; });
     return n;
 }
 
 }  // namespace
 
 TEST(TmMembers, TheTableNamesEveryMemberOnce) {
-    EXPECT_EQ(tableMembers(), test_util::aggregateFields<tm::TransferMatrixSet>())
-        << "a member of tm::TransferMatrixSet is missing from TransferMatrixSet::members (whirl/tm/set.hpp)";
-    EXPECT_EQ(texts(tm::TransferMatrixSet()).size(), tableMembers()) << "two members of the table have one name";
+    EXPECT_EQ(tableMembers(), test_util::aggregateFields<whirl::tm::TransferMatrixSet>())
+        << "a member of whirl::tm::TransferMatrixSet is missing from TransferMatrixSet::members (whirl/tm/set.hpp)";
+    EXPECT_EQ(texts(whirl::tm::TransferMatrixSet()).size(), tableMembers()) << "two members of the table have one name";
 }
 
 TEST(TmMembers, EveryMemberSurvivesTheFile) {
-    const tm::TransferMatrixSet a = distinctSet();
+    const whirl::tm::TransferMatrixSet a = distinctSet();
     const std::string p = tmpPath("members.h5");
-    tm::writeTmFile(p, a);
-    const tm::TransferMatrixSet b = tm::readTmFile(p);
+    whirl::tm::writeTmFile(p, a);
+    const whirl::tm::TransferMatrixSet b = whirl::tm::readTmFile(p);
     const auto ta = texts(a), tb = texts(b);
-    const tm::TransferMatrixSet defaults;
+    const whirl::tm::TransferMatrixSet defaults;
     const auto td = texts(defaults);
-    tm::TransferMatrixSet::members(a, [&](const tm::Member& m, const auto&) {
+    whirl::tm::TransferMatrixSet::members(a, [&](const whirl::tm::Member& m, const auto&) {
         const std::string name = m.name;
-        if (m.store == tm::Store::ReadResult) return;
+        if (m.store == whirl::tm::Store::ReadResult) return;
         if (name == "model_hash" || name == "whirl_version") {  // set by the writer
             EXPECT_FALSE(tb.at(name).empty()) << name;
             return;
         }
-        const bool fixed = m.rule == tm::Rule::OneOf && std::string(m.choices).find('|') == std::string::npos;  // one value only
+        const bool fixed = m.rule == whirl::tm::Rule::OneOf && std::string(m.choices).find('|') == std::string::npos;  // one value only
         if (!fixed) {
             EXPECT_NE(ta.at(name), td.at(name)) << name << ": the test set holds the default";
         }
@@ -134,15 +134,15 @@ TEST(TmMembers, EveryMemberSurvivesTheFile) {
 
 TEST(TmMembers, TheChecksumCoversExactlyTheMembersItsTablePlacesInIt) {
     for (int version : {1, 2}) {
-        const tm::TransferMatrixSet base = distinctSet();
-        const std::string sum = tm::dataChecksum(base, version);
+        const whirl::tm::TransferMatrixSet base = distinctSet();
+        const std::string sum = whirl::tm::dataChecksum(base, version);
         int index = 0;
-        tm::TransferMatrixSet::members(base, [&](const tm::Member& m, const auto&) {
+        whirl::tm::TransferMatrixSet::members(base, [&](const whirl::tm::Member& m, const auto&) {
             const int target = index++;
-            tm::TransferMatrixSet t = base;
+            whirl::tm::TransferMatrixSet t = base;
             int at = 0;
             // change member `target` only
-            tm::TransferMatrixSet::members(t, [&](const tm::Member&, auto& v) {
+            whirl::tm::TransferMatrixSet::members(t, [&](const whirl::tm::Member&, auto& v) {
                 using T = std::decay_t<decltype(v)>;
                 if (at++ != target) return;
                 if constexpr (std::is_same_v<T, std::vector<double>>) v.front() += 1.0;
@@ -153,22 +153,22 @@ TEST(TmMembers, TheChecksumCoversExactlyTheMembersItsTablePlacesInIt) {
                 else v += 1;
             });
             const bool covered = m.checksum > 0 && version >= m.checksum_since;
-            EXPECT_EQ(tm::dataChecksum(t, version) != sum, covered) << m.name << " (format " << version << ")";
+            EXPECT_EQ(whirl::tm::dataChecksum(t, version) != sum, covered) << m.name << " (format " << version << ")";
         });
     }
 }
 
 TEST(TmMembers, EveryAttributeRuleIsEnforcedOnWriting) {
     int checked = 0;
-    const tm::TransferMatrixSet defaults;
-    tm::TransferMatrixSet::members(defaults, [&](const tm::Member& rule, const auto&) {
-        if (rule.store != tm::Store::Attribute || rule.rule == tm::Rule::Any) return;
-        tm::TransferMatrixSet t = distinctSet();
-        tm::TransferMatrixSet::members(t, [&](const tm::Member& m, auto& v) {
+    const whirl::tm::TransferMatrixSet defaults;
+    whirl::tm::TransferMatrixSet::members(defaults, [&](const whirl::tm::Member& rule, const auto&) {
+        if (rule.store != whirl::tm::Store::Attribute || rule.rule == whirl::tm::Rule::Any) return;
+        whirl::tm::TransferMatrixSet t = distinctSet();
+        whirl::tm::TransferMatrixSet::members(t, [&](const whirl::tm::Member& m, auto& v) {
             using T = std::decay_t<decltype(v)>;
             if (std::string(m.name) != rule.name) return;
-            if constexpr (std::is_same_v<T, std::string>) v = rule.rule == tm::Rule::NotEmpty ? "" : "not-a-choice";
-            else if constexpr (std::is_same_v<T, double>) v = rule.rule == tm::Rule::Positive ? 0.0 : -1.0;
+            if constexpr (std::is_same_v<T, std::string>) v = rule.rule == whirl::tm::Rule::NotEmpty ? "" : "not-a-choice";
+            else if constexpr (std::is_same_v<T, double>) v = rule.rule == whirl::tm::Rule::Positive ? 0.0 : -1.0;
             else if constexpr (std::is_same_v<T, int>) v = -1;
         });
         const std::string needle = fmt::format("attribute {} must", rule.name);
@@ -179,7 +179,7 @@ TEST(TmMembers, EveryAttributeRuleIsEnforcedOnWriting) {
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
         const std::string p = tmpPath(fmt::format("rule-{}.h5", rule.name));
-        EXPECT_THROW(tm::writeTmFile(p, t), Error) << rule.name;
+        EXPECT_THROW(whirl::tm::writeTmFile(p, t), Error) << rule.name;
         EXPECT_FALSE(fs::exists(p)) << rule.name;
         ++checked;
     });
@@ -189,12 +189,12 @@ TEST(TmMembers, EveryAttributeRuleIsEnforcedOnWriting) {
 }
 
 TEST(TmMembers, AnyTextAttributeMayBeLongerThanACompactHdf5Attribute) {
-    tm::TransferMatrixSet t = distinctSet();
+    whirl::tm::TransferMatrixSet t = distinctSet();
     t.frame = "P rotated: " + std::string(70000, 'r');
     t.trim_law = std::string(80000, 't');
     const std::string p = tmpPath("long.h5");
-    tm::writeTmFile(p, t);
-    const tm::TransferMatrixSet b = tm::readTmFile(p);
+    whirl::tm::writeTmFile(p, t);
+    const whirl::tm::TransferMatrixSet b = whirl::tm::readTmFile(p);
     EXPECT_EQ(b.frame, t.frame);
     EXPECT_EQ(b.trim_law, t.trim_law);
     EXPECT_EQ(b.model_text, t.model_text);
