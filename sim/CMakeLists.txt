@@ -7,6 +7,17 @@ add_library(whirl_sim
   src/modal_blade.cpp
   src/aero.cpp
   src/nonlinear_solve.cpp
+  src/sim_settings.cpp
+  src/hub_motion.cpp
+  src/blade_force.cpp
+  src/propeller_assembly.cpp
+  src/propeller_system.cpp
+  src/momentum_inflow.cpp
+  src/steady_state.cpp
+  src/cvode_run.cpp
+  src/stepping.cpp
+  src/simulate.cpp
+  src/linearize.cpp
   src/propeller_sim.cpp
   src/trim.cpp
   src/plausibility.cpp
@@ -21,4 +32,3 @@ target_link_libraries(whirl_sim PUBLIC whirl_common Eigen3::Eigen
   PRIVATE SUNDIALS::kinsol_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared ${Simbody_LIBRARIES} Threads::Threads)
 target_include_directories(whirl_sim PRIVATE ${Simbody_INCLUDE_DIR})
-

@@ -9,16 +9,13 @@
 
 #include <fmt/format.h>
 
+#include "to_simtk.hpp"
 #include "whirl/error.hpp"
 #include "whirl/sim/aero.hpp"
 
 namespace whirl::sim {
 // keep the using-directive inside the namespace (SimTK's generic operators must not reach fmt)
 using namespace SimTK;
-
-namespace {
-SimTK::Vec3 toSim(const whirl::sim::Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
-}  // namespace
 
 SimTK::Rotation bladeFrameInHub(int k, int n_blades) {
     const double psi = 2 * Pi * k / n_blades;
@@ -33,11 +30,17 @@ SimTK::Rotation bladeFrameInHub(int k, int n_blades) {
 
 class ChainForce : public Force::Custom::Implementation {
 public:
-    ChainForce(const std::vector<MobilizedBody::Gimbal>& joints, const MobilizedBody& parent, const Transform& X_PB,
-               const ChainBladeData& d, const AeroDefinition& aero, double v, double rho)
-        : joints_(joints), parent_(parent), X_PB_(X_PB), d_(d), aero_(aero), v_(v), rho_(rho) {}
+    ChainForce(const GeneralForceSubsystem& forces, const std::vector<MobilizedBody::Gimbal>& joints, const MobilizedBody& parent,
+               const Transform& X_PB, const ChainBladeData& d, const AeroDefinition& aero, double v, double rho)
+        : forces_(forces), joints_(joints), parent_(parent), X_PB_(X_PB), d_(d), aero_(aero), v_(v), rho_(rho) {}
 
-    double tip_force = 0;  // N, along the tip's undeformed s3 (in B)
+    // the force (N) on the tip along its undeformed s3 (in B): a discrete variable of the State (0 unless set);
+    // setting it invalidates Stage::Dynamics
+    void realizeTopology(State& s) const override {
+        tip_force_ = forces_.allocateDiscreteVariable(s, Stage::Dynamics, new Value<Real>(0.0));
+    }
+    Real getTipForce(const State& s) const { return Value<Real>::downcast(forces_.getDiscreteVariable(s, tip_force_)); }
+    void setTipForce(State& s, Real f) const { Value<Real>::updDowncast(forces_.updDiscreteVariable(s, tip_force_)) = f; }
 
     Real calcPotentialEnergy(const State& s) const override {
         Real pe = 0;
@@ -85,6 +88,7 @@ public:
                 const auto [F, r_G, idx] = stripForce(s, st, dummy);
                 bodyForces[idx] += SpatialVec(r_G % F, F);
             }
+        const Real tip_force = getTipForce(s);
         if (tip_force != 0) {
             const MobilizedBody& last = joints_.back();
             const Rotation R_GB = parent_.getBodyRotation(s) * X_PB_.R();
@@ -114,12 +118,14 @@ public:
     }
 
 private:
+    const GeneralForceSubsystem& forces_;
     std::vector<MobilizedBody::Gimbal> joints_;
     MobilizedBody parent_;
     Transform X_PB_;
     const ChainBladeData& d_;
     AeroDefinition aero_;
     double v_, rho_;
+    mutable DiscreteVariableIndex tip_force_;  // set in realizeTopology (Simbody's const topology realization)
 };
 
 ChainBlade::ChainBlade(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& forces, MobilizedBody& parent,
@@ -152,7 +158,7 @@ ChainBlade::ChainBlade(SimbodyMatterSubsystem& matter, GeneralForceSubsystem& fo
             Force::MobilityLinearSpring(forces, joints_.back(), MobilizerQIndex(a), sg.K[a][a], 0.0);
         prev = &joints_.back();
     }
-    force_ = new ChainForce(joints_, parent_, X_PB_, d_, aero, v, rho);
+    force_ = new ChainForce(forces, joints_, parent_, X_PB_, d_, aero, v, rho);
     Force::Custom(forces, force_);
 }
 
@@ -206,10 +212,7 @@ std::vector<StripState> ChainBlade::strips(const State& s) const {
     return out;
 }
 
-void ChainBlade::setTipForce(State& s, double f) const {
-    force_->tip_force = f;
-    s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
-}
+void ChainBlade::setTipForce(State& s, double f) const { force_->setTipForce(s, f); }
 
 NonlinearResult ChainBlade::solveEquilibrium(const MultibodySystem& system, State& s, const std::vector<double>& q0) const {
     auto residual = [&](const std::vector<double>& q, std::vector<double>& r) {

@@ -8,6 +8,7 @@
 #include <Simbody.h>
 
 #include "whirl/sim/chain_blade.hpp"
+#include "whirl/sim/nonlinear_solve.hpp"
 #include "whirl/sim/propeller_sim.hpp"
 
 namespace whirl::sim {

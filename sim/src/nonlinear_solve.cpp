@@ -10,7 +10,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "whirl/error.hpp"
-#include "whirl/sim/propeller_sim.hpp"
+#include "whirl/sim/nonlinear_solve.hpp"
 
 namespace whirl::sim {
 

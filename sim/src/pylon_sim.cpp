@@ -15,6 +15,8 @@
 #include "whirl/error.hpp"
 
 namespace whirl::sim {
+// keep the using-directive inside the namespace (SimTK's generic operators must not reach fmt)
+using namespace SimTK;
 
 namespace {
 constexpr double kDiscMass = 1e-3;  // kg, token mass of the I_p,add disc (at the hub centre)
@@ -50,8 +52,8 @@ struct PylonSystem {
         std::vector<int> all(p.n_blades);
         for (int k = 0; k < p.n_blades; ++k) all[k] = k;
         prop = std::make_unique<PropellerAssembly>(matter, forces, pylon, Transform(SimTK::Vec3(a, 0, 0)), p, d, set, all,
-                                                   cd ? eta : std::vector<double>(d.n_modes, 0.0), cd, nullptr);
-        for (auto* f : prop->force) f->setAlphaRef(alpha);
+                                                   cd ? eta : std::vector<double>(d.n_modes, 0.0), alpha, std::vector<double>(),
+                                                   cd, nullptr);
         state = system.realizeTopology();
         if (cd) prop->initState(state, eta);
     }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -18,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "whirl/error.hpp"
 #include "whirl/io.hpp"
 
 namespace whirl::fields {
@@ -30,6 +32,40 @@ enum class Role {
                   // own value instead (ConfigSpec::pointInputs)
     Execution,    // how the work is run (thread counts): the results do not depend on it; not in the key
     Provenance,   // names, file paths, line numbers: recorded elsewhere, not in the key
+};
+
+// What a setting describes, OpenFAST's registry's split of a module's variables (parameters, inputs, states, each
+// with its unit): the model simulated, the operating point it is simulated at, the numerics of the computation (the
+// results depend on them within its accuracy) or its execution (how the work is run: the results do not).
+enum class Group { Model, OperatingPoint, Numerics, Execution };
+inline const char* toString(Group g) {
+    return g == Group::Model ? "model" : g == Group::OperatingPoint ? "operating point" : g == Group::Numerics ? "numerics" : "execution";
+}
+
+// A field's whole declaration, for tables that state more than the role: its group, its unit (SI; "-": none), what it
+// is, and the range of its valid values (bounds of arithmetic fields; none by default), so that the keys, the
+// validation (checkRanges) and the descriptions come from this one declaration. It converts to its Role: every
+// visitor of (name, member, Role) reads a table of Decls unchanged.
+struct Decl {
+    Role role = Role::Input;
+    Group group = Group::Model;
+    const char* unit = "-";
+    const char* doc = "";
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    bool lo_open = false, hi_open = false;  // true: a strict inequality
+
+    constexpr operator Role() const { return role; }
+    constexpr Decl withDoc(const char* u, const char* text) const { Decl d = *this; d.unit = u; d.doc = text; return d; }
+    constexpr Decl atLeast(double x) const { Decl d = *this; d.lo = x; d.lo_open = false; return d; }
+    constexpr Decl greater(double x) const { Decl d = *this; d.lo = x; d.lo_open = true; return d; }
+    constexpr Decl less(double x) const { Decl d = *this; d.hi = x; d.hi_open = true; return d; }
+    bool hasRange() const { return lo > -std::numeric_limits<double>::infinity() || hi < std::numeric_limits<double>::infinity(); }
+    bool admits(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
+    std::string rangeText() const {  // "> 0", ">= 0", "in (-1.4, 1.4)"
+        if (!(hi < std::numeric_limits<double>::infinity())) return fmt::format("{} {:g}", lo_open ? ">" : ">=", lo);
+        if (!(lo > -std::numeric_limits<double>::infinity())) return fmt::format("{} {:g}", hi_open ? "<" : "<=", hi);
+        return fmt::format("in {}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+    }
 };
 
 namespace detail {
@@ -115,6 +151,20 @@ std::string keyText(const T& s) {
     KeyWriter w;
     w.add("", s);
     return w.text();
+}
+
+// Every arithmetic field of a table of Decls (not nested structs) inside its declared range; throws whirl::Error
+// "WHAT: NAME (DOC, UNIT) must be RANGE (got X)" for the first that is not (NaN never is).
+template <class T>
+void checkRanges(const T& s, const std::string& what) {
+    T::fields(s, [&](const char* name, const auto& x, const auto& d) {
+        using X = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<std::decay_t<decltype(d)>, Decl> && std::is_arithmetic_v<X> && !std::is_same_v<X, bool>) {
+            if (d.hasRange() && !d.admits(static_cast<double>(x)))
+                throw Error(fmt::format("{}: {} ({}, {}) must be {} (got {:g})", what, name, d.doc, d.unit, d.rangeText(),
+                                        static_cast<double>(x)));
+        }
+    });
 }
 
 }  // namespace whirl::fields

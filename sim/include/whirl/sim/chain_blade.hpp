@@ -1,7 +1,7 @@
 // The "chain" blade (SPEC §9, issue 3): each blade a chain of N rigid segments on Gimbal joints with
 // torsion/flap/lag springs, built from the same reference description (section data, k_scale, m_scale)
 // as the Timoshenko FE. Plain types only: the data are prepared with Eigen (chain_data.cpp) and used by
-// the Simbody translation units (chain_blade.cpp, propeller_sim.cpp), which must not share a translation
+// the Simbody translation units (chain_blade.cpp, propeller_assembly.cpp), which must not share a translation
 // unit with Eigen (SPEC §9).
 //
 // Discretisation (a choice of this project, documented here and tested in tests/test_chain_blade.cpp):

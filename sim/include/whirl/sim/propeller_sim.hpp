@@ -9,111 +9,21 @@
 // stated in conventions.hpp ("The frame of the identified hub loads"), steady loads acting as follower loads.
 // The propeller with rotation: plus_x is simulated as the mirror image (through the x-y plane of P) of the
 // minus_x propeller: the hub motion is mirrored on input and the loads on output.
+// The settings (whirl/sim/sim_settings.hpp) and the hub motion (whirl/sim/hub_motion.hpp) have headers of their own;
+// the implementation is split by concept over sim/src (propeller_sim.cpp: this class's facade).
 #pragma once
 
 #include <array>
 #include <complex>
-#include <functional>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "whirl/sim/blade.hpp"
+#include "whirl/sim/hub_motion.hpp"
+#include "whirl/sim/nonlinear_solve.hpp"
+#include "whirl/sim/sim_settings.hpp"
 
 namespace whirl::sim {
-
-// rigid: 0 modes; modal: n_modes of the rotating FE; chain: n_segments rigid segments on Gimbal joints
-// (whirl/sim/chain_blade.hpp), fully two-way coupled
-enum class BladeModel { Rigid, Modal, Chain };
-const char* toString(BladeModel b);
-
-// Prescribed carrier (hub) motion in P: q = [x, y, z, phi, theta, psi] and its derivatives at time t.
-// Rotations are body-fixed x-y-z angles (small in practice).
-struct HubMotion {
-    std::function<void(double t, double q[6], double qd[6], double qdd[6])> eval;
-    // Times (s, ascending) where the motion is not smooth (the raised cosine's acceleration jumps at its
-    // edges), and the motion of each smooth piece continued to its closed ends: piece k lies between
-    // breaks[k-1] and breaks[k] (piece 0 before breaks[0]); evalPiece(t, k, ...) = eval(t, ...) inside piece k.
-    // The free-stepping integrator (StepPolicy::Free) stops exactly at each break and integrates every piece
-    // with its own smooth motion, so no step straddles a jump. Empty: the motion is smooth.
-    std::vector<double> breaks;
-    std::function<void(double t, int piece, double q[6], double qd[6], double qdd[6])> evalPiece;
-    static HubMotion none();
-    // raised cosine A (1 - cos(2 pi (t - t0)/T)) / 2 on [t0, t0 + T] in DOF `dof` (0..5)
-    static HubMotion raisedCosine(int dof, double amplitude, double width, double t0 = 0.0);
-    // sum of harmonics q_j = amp_j sin(2 pi f_j t + phase_j)
-    static HubMotion harmonic(const std::array<double, 6>& amp, const std::array<double, 6>& freq_hz,
-                              const std::array<double, 6>& phase);
-};
-
-// Axial inflow at the blade strips (an option beyond the thesis, off by default).
-//   None:     the thesis' strip model (§3.1.1): the strips see flight speed + rotation + blade motion only,
-//             no induced velocity.
-//   Momentum: annulus blade-element momentum theory (BEM) at the steady operating point. Each strip i
-//             (radius r_i, width dr_i) sweeps an annulus whose induced axial velocity v_i satisfies
-//               N * (axial force of strip i) = dT_i(v_i) = 4 pi r_i rho (V + v_i) v_i dr_i
-//             (annulusMomentumThrust in aero.hpp): no swirl (a' = 0), no tip loss (as the thesis'
-//             no-tip-loss choice), the strip force from the strip aerodynamics itself (deformed modal
-//             blade included; r_i and dr_i of the undeformed strip). Windmilling (negative thrust) gives
-//             v_i < 0; in the turbulent-wake state a = v_i / V < -0.4 Glauert's empirical correction
-//             (Buhl's form) replaces the momentum relation (below a = -1, reversed flow at the disc, no
-//             momentum model holds and the correction is merely extrapolated). Each strip's v_i is found
-//             by a bracketed root search (Illinois false position); modal blades alternate it with the
-//             Newton solve of the modal equilibrium until both converge.
-//             Frozen-wake, quasi-steady inflow: the steady v_i is then kept fixed per strip, in the rotating
-//             blade frame (along the rotor axis -x of the hub, moving with the disc), in simulate() and
-//             calcFrozenStaticLoads(); the axial inflow each strip sees becomes V + v_i. A dynamic-inflow
-//             model is beyond scope. Rigid and modal blades; chain blades throw whirl::Error.
-enum class Inflow { None, Momentum };
-const char* toString(Inflow i);         // "none" | "momentum"
-Inflow parseInflow(const std::string& s);  // throws InputError (key --inflow)
-
-// How simulate() steps its RK-Merson integrator (numerics only: the loads agree within the accuracy;
-// tests/test_tm_regression.cpp holds the TMs of both to 1e-4).
-//   Free:   steps as long as the error control allows, stopping exactly at the breaks of the hub motion
-//           (HubMotion::breaks); the loads at the output times from the integrator's interpolated states.
-//   Capped: the step capped at the output interval and a stop at every output time (Whirl's integration
-//           before the free stepping; several times slower, kept for the benchmarks' comparison).
-//   Bdf:    instead of RK-Merson, SUNDIALS CVODE's BDF method (variable order 1-5, Newton) on the free blade
-//           states (the hub motion is prescribed): the modal coordinates and lag states, or the chain blades' joint
-//           angles and speeds, these scaled as (y - y_steady) / eta_unit; relative and absolute tolerance = accuracy
-//           on the scaled states, exact stops at the breaks, the loads at the output times from CVODE's
-//           interpolant. The blades being independent, the Jacobian is block diagonal, one block per blade, by
-//           forward differences of one column of every block at once (one right-hand side per blade state), and
-//           the Newton matrix is factorized block by block. Implicit: its step is not limited by the stability of
-//           the highest blade mode. Rigid, modal and chain blades (chain blades: not faster than free steps, see
-//           README "Performance").
-enum class StepPolicy { Free, Capped, Bdf };
-const char* toString(StepPolicy p);         // "free" | "capped" | "bdf"
-StepPolicy parseStepPolicy(const std::string& s);  // throws InputError (key --step)
-
-struct SimSettings {
-    BladeModel blades = BladeModel::Modal;
-    int n_modes = 3;            // modal blades
-    int n_segments = 12;        // chain blades (SPEC §9: N = 12 converged to ~0.1 % in frequency)
-    double v = 0.0;             // flight speed (m/s)
-    double rho = 1.255;         // air density (kg/m^3); 0 = vacuum
-    double pitch_075 = 0.0;     // blade angle at 0.75 R (rad)
-    double accuracy = 1e-6;     // RK-Merson accuracy (Simbody: relative above 1, absolute below); with
-                                // eta_unit = 1e-6 the pulse-response loads are accurate to ~1e-5
-    double eta_unit = 1e-6;     // modal states are integrated as (eta - eta_steady) / eta_unit
-    bool unsteady_lift = false; // Jones' two-state Wagner lift lag per strip (off: the thesis' quasi-steady strips)
-    double alpha_unit = 1e-6;   // lag states are integrated as (a - alpha_steady) / alpha_unit (rad)
-    int threads = 0;            // simulate(): blade groups integrated in parallel threads (0 = all cores, 1 = one
-                                // System with all blades; the results do not depend on it beyond round-off)
-    Inflow inflow = Inflow::None;  // axial induced velocity (see Inflow); None = the thesis' model
-    StepPolicy step = StepPolicy::Free;  // integrator stepping (see StepPolicy)
-    // every field, once (whirl/fields.hpp: the generated keys); v and pitch_075 are each point's own
-    template <class Self, class V>
-    static void fields(Self& s, V&& v) {
-        using fields::Role;
-        v("blades", s.blades, Role::Input); v("n_modes", s.n_modes, Role::Input); v("n_segments", s.n_segments, Role::Input);
-        v("v", s.v, Role::PerPoint); v("rho", s.rho, Role::Input); v("pitch_075", s.pitch_075, Role::PerPoint);
-        v("accuracy", s.accuracy, Role::Input); v("eta_unit", s.eta_unit, Role::Input);
-        v("unsteady_lift", s.unsteady_lift, Role::Input); v("alpha_unit", s.alpha_unit, Role::Input);
-        v("threads", s.threads, Role::Execution); v("inflow", s.inflow, Role::Input); v("step", s.step, Role::Input);
-    }
-};
 
 // Integrator work of one simulate() call, summed over its blade groups (threads).
 struct SimulationStats {
@@ -235,17 +145,5 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
-// Newton solve of F(x) = 0 with SUNDIALS KINSOL (dense, line search). Converged means max_i |F_i(x)| <= ftol,
-// checked on the returned x whatever KINSOL's flag (KIN_STEP_LT_STPTOL alone is not convergence: the step
-// stalled). Throws whirl::Error naming `what`, the flag and the residual otherwise.
-struct NonlinearResult {
-    std::vector<double> x;
-    int iterations = 0;
-    double residual = 0;      // max_i |F_i(x)| at the returned x
-    int flag = 0;             // KINSOL's return flag (0 success, 1 initial guess ok, 2 step below tolerance)
-};
-NonlinearResult solveNonlinear(const std::function<void(const std::vector<double>&, std::vector<double>&)>& f,
-                               std::vector<double> x0, double ftol, const std::string& what);
 
 }  // namespace whirl::sim

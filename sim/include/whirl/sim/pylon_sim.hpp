@@ -17,7 +17,7 @@
 // disc (polar I_p,add) spinning with the hub. So the totals equal Table 3.1, and I_p,add acts only
 // through its gyroscopic moment, as the extra gyroscopic matrix of the frequency-domain equation.
 // Rotation: the model's minus_x propeller is simulated directly; plus_x as its mirror image through
-// the x-y plane of P (as propeller_sim.cpp): theta and its rate are mirrored on input and output.
+// the x-y plane of P (as PropellerSimulation, propeller_sim.hpp): theta and its rate are mirrored on input and output.
 // Blades: Rigid (quasi-steady or unsteady-lift strips) or Chain; Modal is rejected (the modal blade
 // needs a prescribed hub, see propeller_assembly.hpp).
 #pragma once
