@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "propeller_sim_impl.hpp"
+#include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
 
 namespace whirl::sim {
@@ -43,6 +44,8 @@ PropellerSimulation::PropellerSimulation(const PropellerDefinition& prop, const 
     : impl_(std::make_unique<Impl>()) {
     fields::checkRanges(settings, "simulation settings");  // the ranges declared in SimSettings::fields
     if (prop.n_blades < 1) throw Error("the propeller needs at least one blade");
+    if (!(std::abs(settings.pitch_075) < 80 * kDegToRad))
+        throw Error(fmt::format("blade pitch at 0.75 R must lie within +-80 deg (got {:.2f} deg)", settings.pitch_075 * kRadToDeg));
     if (settings.unsteady_lift && settings.blades == BladeModel::Chain)
         throw Error("the unsteady-lift option is implemented for rigid and modal blades, not for chain blades");
     if (settings.inflow == Inflow::Momentum && settings.blades == BladeModel::Chain)

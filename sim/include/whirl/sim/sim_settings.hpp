@@ -5,7 +5,6 @@
 
 #include <string>
 
-#include "whirl/conventions.hpp"
 #include "whirl/fields.hpp"
 
 namespace whirl::sim {
@@ -91,7 +90,7 @@ struct SimSettings {
         v("n_segments", s.n_segments, Decl{model}.withDoc("-", "segments of chain blades").atLeast(1));
         v("v", s.v, Decl{point}.withDoc("m/s", "flight speed"));
         v("rho", s.rho, Decl{op}.withDoc("kg/m^3", "air density, 0 = vacuum").atLeast(0));
-        v("pitch_075", s.pitch_075, Decl{point}.withDoc("rad", "blade angle at 0.75 R, within +-80 deg").greater(-80 * kDegToRad).less(80 * kDegToRad));
+        v("pitch_075", s.pitch_075, Decl{point}.withDoc("rad", "blade angle at 0.75 R"));  // (within +-80 deg: checked in deg)
         v("accuracy", s.accuracy, Decl{num}.withDoc("-", "integrator accuracy").greater(0));
         v("eta_unit", s.eta_unit, Decl{num}.withDoc("-", "unit of the integrated modal states").greater(0));
         v("unsteady_lift", s.unsteady_lift, Decl{model}.withDoc("-", "Jones-Wagner lift lag per strip"));
