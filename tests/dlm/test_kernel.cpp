@@ -54,7 +54,8 @@ TEST(DlmKernel, SpanwiseIntegralsExactForQuartics) {
     const cdouble c1[5] = {{0.3, -0.1}, {0.7, 0.2}, {-1.1, 0.4}, {0.5, -0.3}, {0.9, 0.05}};
     const cdouble c2[5] = {{-0.2, 0.6}, {0.4, 0.1}, {0.8, -0.7}, {-0.6, 0.2}, {0.3, 0.3}};
     const double e = 0.7;
-    for (auto [yb, zb] : {std::pair{0.2, 0.5}, {1.5, 0.05}, {-2.0, 1.0}, {0.0, 0.01}, {0.69, 0.3}, {3.0, -0.4}}) {
+    for (const auto& point : {std::pair{0.2, 0.5}, {1.5, 0.05}, {-2.0, 1.0}, {0.0, 0.01}, {0.69, 0.3}, {3.0, -0.4}}) {
+        const double yb = point.first, zb = point.second;  // not a structured binding: the lambda captures them
         auto poly = [](const cdouble* c, double x) {
             return c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * c[4])));
         };
