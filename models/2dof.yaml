@@ -28,7 +28,7 @@ propellers:
   - name: propeller
     model: hr
     propeller_file: propeller.yaml
-    lift_lag: at_075R     # Theodorsen C(k) at 1/rev, one at 0.75 R (classical HR, README "Houbolt-Reed")
+    lift_lag: at_075R     # Theodorsen C(k) at 1/rev, one at 0.75 R (classical HR, docs/user-guide.md "Houbolt-Reed")
     rotor_inertia: true
     added_polar_inertia: 3.093
     hub_modes:          # columns: theta, psi

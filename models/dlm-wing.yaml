@@ -5,7 +5,7 @@ description: >
   chord 1 m, elastic axis at 35 % chord, centre of gravity at 45 % chord, 60 kg/m, radius of gyration 25 % chord
   about the centre of gravity; heave 12 rad/s, pitch about 30 rad/s uncoupled. Doublet-lattice aerodynamics
   (Albano & Rodden 1969) on 8 x 4 boxes with the mirror image, a beam spline through two grids on the elastic
-  axis. An example of the `aero: kind: dlm` keys (README "Doublet-lattice aerodynamics"); `whirl aero` writes
+  axis. An example of the `aero: kind: dlm` keys (docs/user-guide.md "Doublet-lattice aerodynamics"); `whirl aero` writes
   its Q(k), boxes and pressures, scripts/plot_aero.py plots them.
 units: SI
 structure:

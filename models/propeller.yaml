@@ -3,7 +3,7 @@
 # Global data from the thesis, reproduced by this model (checked by tests/test_propeller_model.cpp):
 #   5 blades, D = 2.5 m, blade mass 1.542 kg (7.71 kg all blades), all-blade polar inertia 3.597 kg m^2,
 #   transverse 1.806 kg m^2, Omega = 168.3 rad/s, first (flap) frequency ~1.5P = 40.7 Hz at Omega.
-# The thesis gives no blade geometry; the distributions below are a design choice of Whirl (README "Reference propeller"):
+# The thesis gives no blade geometry; the distributions below are a design choice of Whirl (docs/user-guide.md, "The models shipped with Whirl"):
 #   * root (spinner) radius 0.25 m = 0.2 R, blade length 1.0 m;
 #   * chord 0.12 m at the root shank, 0.19 m maximum at 0.5 R, 0.095 m at the tip (activity factor 91);
 #   * twist: 0.8 x the ideal twist atan(J/(pi eta)) for J = 1.5, relative to 0.75 R (+27 deg root, -6 deg tip);
@@ -22,7 +22,7 @@
 #   no geometry, only the 2-DOF HR flutter speed 138.22 m/s (Table 3.4). With this planform the HR 2-DOF
 #   flutter speed (models/2dof.yaml) was 134.37 m/s at 7.60 Hz, -2.8 %, with Theodorsen's C(k) per strip: inside
 #   the 3 % band, so the planform was kept as designed. With the default one C(k) at 0.75 R (the classical HR
-#   derivatives, README "Houbolt-Reed") it is 132.07 m/s at 7.62 Hz, -4.5 %. One-at-a-time HR sensitivities (rotating inertia held): root radius 0.20 / 0.30 m
+#   derivatives, docs/user-guide.md "Houbolt-Reed") it is 132.07 m/s at 7.62 Hz, -4.5 %. One-at-a-time HR sensitivities (rotating inertia held): root radius 0.20 / 0.30 m
 #   +3.9 / -3.3 %; tip chord x0.8 / x1.2 +1.4 / -1.0 %; all chords x0.9 / x1.1 -0.8 / +0.7 %; cl_alpha x0.9
 #   +0.7 %; twist and cd_min 0 (HR has no drag or steady lift); no Theodorsen lag -19 %. The exact match
 #   (root radius 0.2124 m) would add 5 % blade mass and lower the first flap to 1.43P, so it was not taken.

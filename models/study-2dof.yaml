@@ -17,7 +17,7 @@ structure_file: 2dof.yaml
 trim: windmill
 speeds: {from: 0.2, to: 1.4, step: 0.05}      # x V_D: 25 speeds (thesis §3.1.3)
 pulse: {shape: raised_cosine, f_max: 30, amplitude: 5.0e-4, samples_per_width: 50, record_widths: 50}
-# accuracy 1e-4: the identification's default (free steps; TM within 5e-6 of the old 1e-6 capped steps, README "Performance")
+# accuracy 1e-4: the identification's default (free steps; TM within 5e-6 of the old 1e-6 capped steps, docs/developer-guide.md "Performance")
 simulation: {accuracy: 1.0e-4, n_modes: 3, unsteady_lift: false, linearity: one}
 cases:
   - {name: tm_rigid, label: "TM rigid", blades: rigid, thesis: 146.79, quick: true}
