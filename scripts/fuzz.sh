@@ -1,37 +1,30 @@
 #!/usr/bin/env bash
 # Bounded libFuzzer campaign over Whirl's readers (targets in tests/fuzz/).
-# Configures a clang build folder (build-fuzz/: CC=clang CXX=clang++, -DWHIRL_FUZZ=ON, every library built
-# with -fsanitize=fuzzer-no-link,address,undefined), builds the fuzz targets, runs each on a scratch copy of
+# Configures the instrumented clang build folder (build-asan/, scripts/instrumented_build.sh: -DWHIRL_FUZZ=ON, every
+# library built with -fsanitize=fuzzer-no-link,address,undefined; scripts/sanitize.sh runs the unit tests there),
+# builds the fuzz targets, runs each on a scratch copy of
 # its seed corpus tests/fuzz/corpus/<target>/ for a bounded time and prints one line per target. Exit 1 when
 # any target crashes (an exception other than whirl::InputError / whirl::Error, a sanitizer report, a
-# timeout or an out-of-memory); the crashing inputs are kept in build-fuzz/findings/<target>/.
+# timeout or an out-of-memory); the crashing inputs are kept in build-asan/findings/<target>/.
 #   bash scripts/fuzz.sh                         # 60 s per target
 #   WHIRL_FUZZ_SECONDS=600 bash scripts/fuzz.sh  # longer
 #   WHIRL_FUZZ_TARGETS="fuzz_op4 fuzz_bdf" bash scripts/fuzz.sh
 #   WHIRL_FUZZ_JOBS=N                            # build jobs (default 2)
+#   WHIRL_FUZZ_BUILD=DIR                         # the build folder (default build-asan)
 #   WHIRL_FUZZ_SEED=N                            # libFuzzer seed (default 0: a random one; CI fixes it)
 #   WHIRL_FUZZ_REPLAY="fuzz_tm_file"             # these targets only replay their corpus (every stored input
 #                                                # once, no mutation): the regression check of past findings
-# Reproduce a finding: build-fuzz/tests/fuzz/<target> build-fuzz/findings/<target>/crash-...
+# Reproduce a finding: build-asan/tests/fuzz/<target> build-asan/findings/<target>/crash-...
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$(pwd)"
-BUILD="${WHIRL_FUZZ_BUILD:-build-fuzz}"
 SECONDS_PER_TARGET="${WHIRL_FUZZ_SECONDS:-60}"
-JOBS="${WHIRL_FUZZ_JOBS:-2}"
 SEED="${WHIRL_FUZZ_SEED:-0}"
 ALL_TARGETS="fuzz_propeller_file fuzz_modal_file fuzz_study_file fuzz_csv_matrix fuzz_tm_file fuzz_op4 fuzz_punch fuzz_bdf"
 TARGETS="${WHIRL_FUZZ_TARGETS:-$ALL_TARGETS}"
 REPLAY="${WHIRL_FUZZ_REPLAY:-}"
-# Debian's clang-14 package installs clang-14 / clang++-14 (the unversioned names come with package clang)
-if command -v clang++ >/dev/null; then CC_DEF=clang; CXX_DEF=clang++; else CC_DEF=clang-14; CXX_DEF=clang++-14; fi
-CC_BIN="${WHIRL_FUZZ_CC:-$CC_DEF}"
-CXX_BIN="${WHIRL_FUZZ_CXX:-$CXX_DEF}"
-command -v "$CXX_BIN" >/dev/null || { echo "fuzz.sh: $CXX_BIN not found (Debian: clang-14 libclang-rt-14-dev)" >&2; exit 1; }
-
-FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
-CC="$CC_BIN" CXX="$CXX_BIN" cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DWHIRL_FUZZ=ON \
-  -DWHIRL_BUILD_BENCH=OFF -DCMAKE_C_FLAGS="$FLAGS" -DCMAKE_CXX_FLAGS="$FLAGS" >/dev/null
+source scripts/instrumented_build.sh
+whirl_configure_instrumented
 cmake --build "$BUILD" -j"$JOBS" --target $TARGETS $REPLAY
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# ASan + UBSan build of the test suite: a second build folder, build-asan/,
-# compiled by the system gcc with -fsanitize=address,undefined, and a ctest run of the tests built there. Any
+# ASan + UBSan build of the test suite: a second build folder, build-asan/ (scripts/instrumented_build.sh: clang-14,
+# -fsanitize=address,undefined, the folder scripts/fuzz.sh builds its targets in too), and a ctest run of the tests
+# built there. Any
 # sanitizer report fails the test it happens in (UBSan halts on the first error, ASan always does; leaks are
 # reported at exit).
 #   bash scripts/sanitize.sh                                # configure + build + test (the default subset)
@@ -15,32 +16,27 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-BUILD="${WHIRL_SANITIZE_BUILD:-build-asan}"
-JOBS="${WHIRL_SANITIZE_JOBS:-2}"
-TARGETS_DEFAULT="test_common test_tm test_nastran test_flutter test_propeller test_beam test_sim test_identify test_linear_tm test_dlm test_airframe"
+source scripts/instrumented_build.sh
+TARGETS_DEFAULT="test_common test_tm test_nastran test_flutter test_propeller test_beam test_sim test_identify test_linear_tm test_dlm test_dlm_goland test_airframe test_airframe_calculix"
 TARGETS="${WHIRL_SANITIZE_TARGETS:-$TARGETS_DEFAULT}"
 # tests of programs not built here show up as <program>_NOT_BUILT; the long Simbody runs (with "all")
 EXCLUDE_DEFAULT='_NOT_BUILT$|^(ChainBlade|IdentifyQuality|PylonValidation|cli\.(Run|Sweep|Validate)\.)'
 # without the `whirl` program: its CLI tests and the plot-script tests that run it
 if [ "$TARGETS" != "all" ]; then EXCLUDE_DEFAULT="$EXCLUDE_DEFAULT|^(cli|flutter_cli)\\.|^flutter\\.plot_scripts\$|^dlm\\.plot_aero\$|^airframe\\.plot_modeshape\$"; fi
 EXCLUDE="${WHIRL_SANITIZE_EXCLUDE-$EXCLUDE_DEFAULT}"
-SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -g1"
 
 # Sanitizer settings for the build's test discovery (gtest_discover_tests runs the binaries) and the tests.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 # Leak checking needs ptrace-like access (LeakSanitizer does not work under some debuggers/containers).
-if ! echo 'int main(){}' | gcc -x c - -fsanitize=address -o /tmp/whirl_lsan_probe.$$ 2>/dev/null ||
+if ! echo 'int main(){}' | "$WHIRL_INSTRUMENTED_CC" -x c - -fsanitize=address -o /tmp/whirl_lsan_probe.$$ 2>/dev/null ||
    ! /tmp/whirl_lsan_probe.$$ >/dev/null 2>&1; then
   echo "sanitize.sh: LeakSanitizer unavailable here, running with detect_leaks=0" >&2
   export ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}"
 fi
 rm -f /tmp/whirl_lsan_probe.$$
 
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DWHIRL_BUILD_BENCH=OFF -DWHIRL_FUZZ=OFF \
-  -DCMAKE_C_FLAGS="$SAN" -DCMAKE_CXX_FLAGS="$SAN" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  >/dev/null
+whirl_configure_instrumented
 if [ "$TARGETS" = "all" ]; then cmake --build "$BUILD" -j"$JOBS"; else cmake --build "$BUILD" -j"$JOBS" --target $TARGETS; fi
 [ "${WHIRL_SANITIZE_BUILD_ONLY:-0}" = "1" ] && exit 0
 

@@ -4,10 +4,12 @@
 whirl_add_test(test_airframe whirl_airframe TIMEOUT 900
   test_airframe_elements.cpp
   test_airframe_assembly.cpp
-  test_airframe_calculix.cpp
   test_airframe_file.cpp
   test_airframe_strips.cpp)
 target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_flutter fmt::fmt)
+# the CalculiX cross-check of the generic twin's modes (tens of seconds)
+whirl_add_test(test_airframe_calculix whirl_airframe TIMEOUT 900 LABEL slow test_airframe_calculix.cpp)
+target_link_libraries(test_airframe_calculix PRIVATE whirl_nastran whirl_flutter fmt::fmt)
 
 # `whirl modes` / `whirl describe` on models/aircraft/ and `whirl flutter` on the tuned configurations (the real binary)
 add_executable(test_airframe_cli test_airframe_cli.cpp test_tuned_aircraft.cpp)
@@ -21,4 +23,4 @@ gtest_discover_tests(test_airframe_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 P
 add_test(NAME airframe.plot_modeshape
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_modeshape_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/plots)
-set_tests_properties(airframe.plot_modeshape PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(airframe.plot_modeshape PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300)

@@ -7,9 +7,11 @@ whirl_add_test(test_dlm whirl_dlm TIMEOUT 600
   test_dlm_unsteady.cpp
   test_spline.cpp
   test_slipstream.cpp
-  test_goland.cpp
   )
 target_link_libraries(test_dlm PRIVATE whirl_flutter)
+# the Goland wing's flutter by DLM and by strips (tens of seconds)
+whirl_add_test(test_dlm_goland whirl_dlm TIMEOUT 600 LABEL slow test_goland.cpp)
+target_link_libraries(test_dlm_goland PRIVATE whirl_flutter)
 # test_kernel.cpp checks the internal closed forms (dlm/src/kernel.hpp) against quadrature.
 target_include_directories(test_dlm PRIVATE ${PROJECT_SOURCE_DIR}/dlm/src)
 
@@ -20,12 +22,12 @@ if(TARGET whirl)
   target_link_libraries(test_dlm_model PRIVATE whirl_flutter whirl_dlm whirl_nastran GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(test_dlm_model PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_dlm_model whirl)
-  gtest_discover_tests(test_dlm_model TEST_PREFIX "dlm_model." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(test_dlm_model TEST_PREFIX "dlm_model." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 600)
 endif()
 if(TARGET whirl)
   # scripts/plot_aero.py on the output of `whirl aero models/dlm-wing.yaml`; skipped (77) without matplotlib.
   add_test(NAME dlm.plot_aero
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_aero_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/plots)
-  set_tests_properties(dlm.plot_aero PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(dlm.plot_aero PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300)
 endif()

@@ -19,7 +19,7 @@ add_executable(test_flutter
 target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gtest_main)
 target_include_directories(test_flutter PRIVATE ${PROJECT_SOURCE_DIR}/flutter/src)  # the private cubic_spline.hpp
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
 
 # `whirl hr / flutter / map` end to end (the real binary) against the library.
 if(TARGET whirl)
@@ -27,7 +27,7 @@ if(TARGET whirl)
   target_link_libraries(test_flutter_cli PRIVATE whirl_flutter whirl_nastran whirl_common GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_flutter_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_flutter_cli whirl)
-  gtest_discover_tests(test_flutter_cli TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(test_flutter_cli TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
 
   # `lift_lag` of the HR propeller: `whirl hr` / `whirl flutter` against an independent implementation written
   # in the test from the equations (no whirl library code besides the binary).
@@ -35,12 +35,12 @@ if(TARGET whirl)
   target_link_libraries(test_hr_lift_lag PRIVATE whirl_common Eigen3::Eigen GTest::gtest_main)
   target_compile_definitions(test_hr_lift_lag PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_hr_lift_lag whirl)
-  gtest_discover_tests(test_hr_lift_lag TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(test_hr_lift_lag TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
 
   # scripts/plot_vgf.py and scripts/plot_map.py on the outputs of whirl flutter / map (models/2dof.yaml);
   # skipped (77) without matplotlib. PNGs are left in the build tree: tests/flutter/plots/.
   add_test(NAME flutter.plot_scripts
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_flutter_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/plots)
-  set_tests_properties(flutter.plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(flutter.plot_scripts PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 300)
 endif()

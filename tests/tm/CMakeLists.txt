@@ -6,4 +6,4 @@ add_executable(test_tm test_tm_file.cpp test_tm_checksum.cpp test_tm_members.cpp
 target_link_libraries(test_tm PRIVATE whirl_tm whirl_hdf5_c GTest::gtest_main)
 target_include_directories(test_tm PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_tm PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_tm DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_tm DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
