@@ -63,6 +63,8 @@ add_subdirectory(dlm)
 add_subdirectory(nastran)
 # whirl_validate: the time-domain pylon vs the TM flutter solution (links sim, identify and flutter)
 add_subdirectory(validate)
+# whirl_study: the study run (study file, sweep and MPI queue, generated models, stages, report and plots)
+add_subdirectory(study)
 add_subdirectory(app)
 
 if(WHIRL_BUILD_TESTS)

@@ -10,10 +10,8 @@ add_executable(whirl
   cmd_validate.cpp
   cmd_aero.cpp
   nastran_export.cpp
-  mpi.cpp
-  study.cpp
   data_dir.cpp)
-target_link_libraries(whirl PRIVATE whirl_validate whirl_identify whirl_sim whirl_propeller whirl_flutter whirl_airframe whirl_nastran whirl_tm whirl_common CLI11::CLI11)
+target_link_libraries(whirl PRIVATE whirl_study whirl_validate whirl_identify whirl_sim whirl_propeller whirl_flutter whirl_airframe whirl_nastran whirl_tm whirl_common CLI11::CLI11)
 # Installed layout (GNUInstallDirs): bin/whirl, share/whirl/{models,scripts}, share/doc/whirl (README, LICENSE,
 # CHANGELOG, docs/). The program finds models and scripts relative to its own location (app/data_dir.cpp); in
 # the build tree a file next to the executable names the source tree, so an installed copy never depends on it.
@@ -21,10 +19,6 @@ include(GNUInstallDirs)
 file(RELATIVE_PATH WHIRL_BIN_TO_DATA "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/whirl")
 target_compile_definitions(whirl PRIVATE WHIRL_BIN_TO_DATA="${WHIRL_BIN_TO_DATA}")
 file(GENERATE OUTPUT "$<TARGET_FILE_DIR:whirl>/whirl-source-dir" CONTENT "${PROJECT_SOURCE_DIR}\n")
-if(WHIRL_MPI)
-  target_link_libraries(whirl PRIVATE MPI::MPI_C)
-  target_compile_definitions(whirl PRIVATE WHIRL_HAVE_MPI=1)
-endif()
 install(TARGETS whirl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/models)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/scripts USE_SOURCE_PERMISSIONS

@@ -46,5 +46,7 @@ add_subdirectory(flutter)
 add_subdirectory(nastran)
 add_subdirectory(dlm)
 add_subdirectory(airframe)
+# The study library (study file, shards, onsets, generated models) without the `whirl` binary.
+add_subdirectory(study)
 # libFuzzer targets per reader: built only with -DWHIRL_FUZZ=ON and clang (scripts/fuzz.sh)
 add_subdirectory(fuzz)

@@ -2,7 +2,8 @@
 //   * `whirl sweep`: a sweep killed (SIGKILL) in the middle leaves no corrupt file; the rerun reuses every
 //     finished point and recomputes only the rest; the TM files equal those of an uninterrupted run bit for
 //     bit (same H checksum, byte-identical HDF5 files), whatever --jobs;
-//   * bad study files: FILE:LINE: key messages and exit 2;
+//   * bad study files in a whole study: FILE:LINE: key messages and exit 2 (the study file reader alone:
+//     tests/study/test_study_lib.cpp);
 //   * `whirl run --quick` end to end: every listed output exists, and its numbers satisfy invariants that
 //     hold whatever the propeller (mass removal equals the structure's propeller mass; the rigid TM's
 //     low-frequency limit equals the quasi-static stiffness; a second run reuses every TM point).
@@ -156,33 +157,6 @@ TEST(Sweep, ConcurrentSweepIsRefusedAndCollidingSpeedsAreRejected) {
     EXPECT_NE(c.code, 0);
     EXPECT_NE(c.err.find("closer than 0.0005 m/s"), std::string::npos) << c.err;
     EXPECT_FALSE(fs::exists(tmp.path() / "close" / "manifest.json"));
-}
-
-TEST(Sweep, BadStudyFilesNameFileLineAndKey) {
-    TempDir tmp;
-    struct Case {
-        std::string text, key;
-        int line;
-    };
-    const std::string head = "kind: study\nname: bad\npropeller_file: " + kSource + "/models/propeller.yaml\n";
-    const std::vector<Case> cases = {
-        {head + "cases:\n  - {name: a, blades: wooden}\n", "cases[0].blades", 5},
-        {head + "cases:\n  - {name: a, blades: rigid, k_scale: -1}\n", "cases[0].k_scale", 5},
-        {head + "cases:\n  - {name: a, blades: rigid}\n  - {name: a, blades: modal}\n", "cases[1].name", 6},
-        {head + "colour: red\ncases:\n  - {name: a, blades: rigid}\n", "colour", 4},
-        {head + "speeds: {from: 1.0, to: 0.5, step: 0.1}\ncases:\n  - {name: a, blades: rigid}\n", "speeds.to", 4},
-        {head + "cases:\n  - {name: a, blades: rigid}\nmaps: {grid: \"k_theta=1:2:3,k_psi=1:2:3\", at: [{case: b, v: [100]}]}\n"
-                "structure_file: " + kSource + "/models/2dof.yaml\n",
-         "maps.at[0].case", 6},
-    };
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        const fs::path f = tmp.path() / ("bad" + std::to_string(i) + ".yaml");
-        std::ofstream(f) << cases[i].text;
-        const Result r = runWhirl({"sweep", f.string(), "--out", (tmp.path() / "o").string()}, tmp.path());
-        EXPECT_EQ(r.code, 2) << cases[i].text << r.err;
-        EXPECT_NE(r.err.find(f.string() + ":" + std::to_string(cases[i].line) + ":"), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find("'" + cases[i].key + "'"), std::string::npos) << r.err;
-    }
 }
 
 namespace {

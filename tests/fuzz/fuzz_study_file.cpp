@@ -1,8 +1,8 @@
-// libFuzzer target: study files (YAML, kind: study; app/study.cpp, compiled in) through app::loadStudy and
-// app::studyConfigs. The study is written into a scratch folder that holds copies of models/propeller.yaml
+// libFuzzer target: study files (YAML, kind: study; the study library) through study::loadStudy and
+// study::studyConfigs. The study is written into a scratch folder that holds copies of models/propeller.yaml
 // and models/2dof.yaml, so `propeller_file: propeller.yaml` / `structure_file: 2dof.yaml` resolve.
 #include "fuzz_util.hpp"
-#include "study.hpp"
+#include "whirl/study/study_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const std::filesystem::path file = [] {
@@ -14,9 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }();
     whirl::fuzz::writeBytes(file, data, size);
     whirl::fuzz::expectOnlyWhirlErrors([&] {
-        const whirl::app::Study s = whirl::app::loadStudy(file.string());
-        (void)whirl::app::studyConfigs(s, false);
-        (void)whirl::app::studyConfigs(s, true);
+        const whirl::study::Study s = whirl::study::loadStudy(file.string());
+        (void)whirl::study::studyConfigs(s, false);
+        (void)whirl::study::studyConfigs(s, true);
     });
     return 0;
 }

@@ -1,4 +1,4 @@
-#include "study.hpp"
+#include "whirl/study/study_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -21,7 +21,7 @@
 #include "whirl/sim/trim.hpp"
 #include "whirl/yaml_text.hpp"
 
-namespace whirl::app {
+namespace whirl::study {
 
 namespace fs = std::filesystem;
 using schema::Record;
@@ -486,4 +486,4 @@ std::vector<identify::ConfigSpec> studyConfigs(const Study& s, bool quick) {
     return out;
 }
 
-}  // namespace whirl::app
+}  // namespace whirl::study

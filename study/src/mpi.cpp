@@ -1,4 +1,7 @@
-#include "mpi.hpp"
+// The MPI work queue of a sweep (whirl/study/mpi.hpp). Its threads are std::threads, not whirl::parallelFor: the
+// main thread serves MPI (requests, replies, finished reports; MPI_THREAD_FUNNELED) while the `--jobs` threads
+// compute points, and parallelFor would block the main thread in the loop.
+#include "whirl/study/mpi.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -21,7 +24,7 @@
 
 #include "whirl/error.hpp"
 
-namespace whirl::app::mpi {
+namespace whirl::study::mpi {
 
 bool launched() {
     for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
@@ -260,4 +263,4 @@ void work(const identify::SweepPlan& plan, int jobs) {
 
 #endif
 
-}  // namespace whirl::app::mpi
+}  // namespace whirl::study::mpi

@@ -1,0 +1,23 @@
+# whirl_study: the study run as library functions (`whirl sweep`, `whirl run`): the study file, the study's sweep
+# (shards, the MPI work queue), analysis-model generation, the run's stages (flutter analyses and maps of a study),
+# the onset bookkeeping, tables, report and plots. The last library before the command line (app/).
+add_library(whirl_study
+  src/study_file.cpp
+  src/sweep.cpp
+  src/mpi.cpp
+  src/plots.cpp
+  src/input_copies.cpp
+  src/model_generation.cpp
+  src/onsets.cpp
+  src/airframe_plots.cpp
+  src/run.cpp
+  src/summary.cpp
+  src/report.cpp
+  src/discussion.cpp)
+target_include_directories(whirl_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(whirl_study PUBLIC whirl_identify whirl_sim whirl_propeller whirl_tm whirl_common nlohmann_json::nlohmann_json
+  PRIVATE whirl_dlm whirl_airframe yaml-cpp fmt::fmt spdlog::spdlog Threads::Threads)
+if(WHIRL_MPI)
+  target_link_libraries(whirl_study PRIVATE MPI::MPI_C)
+  target_compile_definitions(whirl_study PRIVATE WHIRL_HAVE_MPI=1)
+endif()
