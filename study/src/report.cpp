@@ -17,8 +17,6 @@ namespace whirl::study {
 void writeReport(const RunResult& run) {
     const Study& st = run.folder.study;
     const std::vector<Analysis>& an = run.analyses;
-    const auto& configs = run.configs;
-    const propeller::PropellerDefinition& prop = run.prop;
     const std::vector<double>& speeds = run.speeds;
     const nlohmann::ordered_json& maps = run.maps;
     const bool thesis_study = thesisStudy(st, an);
@@ -30,8 +28,8 @@ void writeReport(const RunResult& run) {
                      st.file, st.hash, st.propeller_file,
                      run.folder.structure_source == st.structure_file ? run.folder.structure_source
                                                            : fmt::format("{}` (modal model exported to `{}", run.folder.structure_source, st.structure_file),
-                     whirl::version(), configs.front().trim,
-                     configs.front().v.size(), st.method == "g" ? "g-method" : "p-k method", speeds.size(), speeds.front(),
+                     whirl::version(), run.configs.front().trim,
+                     run.configs.front().v.size(), st.method == "g" ? "g-method" : "p-k method", speeds.size(), speeds.front(),
                      speeds.back(), run.rho, run.elapsed_s);
     if (run.options.quick)
         r << "**Quick variant: coarse TM speed and flutter grids, to check a set-up only. These numbers are not for use; run "
@@ -39,7 +37,7 @@ void writeReport(const RunResult& run) {
     if (!st.description.empty()) r << st.description << "\n\n";
     r << (thesis_study ? "## Flutter speeds (thesis Table 3.4 form)\n\n" : "## Flutter speeds\n\n");
     r << "| analysis | V_F (m/s) | V_F / V_D | f_F (Hz) | mode | thesis V_F (m/s) | ours / thesis |\n|---|---|---|---|---|---|---|\n";
-    const double vd = prop.operating.v_dive;
+    const double vd = run.prop.operating.v_dive;
     for (const auto& a : an) {
         std::string th = "-", ratio = "-";
         if (a.thesis) {
@@ -91,7 +89,7 @@ void writeReport(const RunResult& run) {
             }
         r << fmt::format("\nV_F of a mode: its lowest onset of flutter; MACX (Vacher et al. 2010) of the mode's eigenvector "
                          "against the HR analysis' at V_D = {:.1f} m/s (1: the same shape).\n\n",
-                         prop.operating.v_dive);
+                         run.prop.operating.v_dive);
     }
     {
         std::string conv;

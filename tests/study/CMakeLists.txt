@@ -1,3 +1,6 @@
 # The study library called directly (whirl_study): the study file, shards, onsets, input copies, generated models.
 whirl_add_test(test_study_lib whirl_study test_study_lib.cpp)
 target_link_libraries(test_study_lib PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+# the temporary folders and file helpers of the command-line tests (tests/cli/cli_run.hpp); no binary is run
+target_include_directories(test_study_lib PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+target_compile_definitions(test_study_lib PRIVATE WHIRL_EXE="")

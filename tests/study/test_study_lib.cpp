@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "cli_run.hpp"  // TempDir, readFile, kSource (no binary is run)
 #include "whirl/error.hpp"
 #include "whirl/study/input_copies.hpp"
 #include "whirl/study/model_generation.hpp"
@@ -26,32 +26,9 @@
 namespace {
 namespace fs = std::filesystem;
 using namespace whirl::study;
-const std::string kSource = WHIRL_SOURCE_DIR;
-
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-// A fresh temporary directory per test, removed afterwards.
-class TempDir {
-public:
-    TempDir() {
-        std::string tmpl = (fs::temp_directory_path() / "whirl-study-XXXXXX").string();
-        if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = tmpl;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
+using whirl::clitest::kSource;
+using whirl::clitest::readFile;
+using whirl::clitest::TempDir;
 
 // The message and exit code (whirl::exitCodeOf) of what f throws; code -1 when it throws nothing.
 struct Thrown {
