@@ -7,7 +7,6 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -105,15 +104,13 @@ void runIdentify(const IdentifyOptions& o) {
     checkConfig(c);  // the TM file's attributes before the first simulation
     const std::vector<std::string> warnings = plausibilityWarnings(c.prop, c.v);  // recorded in the TM file too
     for (const std::string& w : warnings) spdlog::warn("{}", w);
-    // points in parallel (each point's runs in parallel when there are fewer points than jobs)
-    const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int outer = std::min<int>(jobs, static_cast<int>(c.v.size()));
-    set.threads = std::max(1, jobs / std::max(1, outer));
+    // points in parallel, each point's runs nested in the same loop: --jobs caps both (whirl/parallel.hpp)
+    set.threads = o.jobs;
     std::vector<PointTM> pts(c.v.size());
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex progress;
     std::size_t done = 0;
-    parallelFor(c.v.size(), outer, [&](std::size_t i) {
+    parallelFor(c.v.size(), o.jobs, [&](std::size_t i) {
         pts[i] = identifyConfigPoint(c, i);
         std::lock_guard<std::mutex> lock(progress);
         ++done;

@@ -1,5 +1,5 @@
 # whirl_common: conventions, the input schema (declarations, records, YAML text, generated docs), the matrix inputs
-# of model files, errors, logging, atomic output, the one checksum and the one HDF5 layer. Used by every library;
+# of model files, errors, logging, atomic output, the one checksum, the one HDF5 layer and the one parallel loop (on oneTBB). Used by every library;
 # depends on no other whirl library.
 
 # whirl_hdf5_c: the HDF5 C library (headers and libraries), for the libraries and tests that include
@@ -28,7 +28,8 @@ add_library(whirl_common
   src/hdf5_io.cpp
   src/roots.cpp
   src/numbers.cpp
+  src/parallel.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(whirl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(whirl_common PUBLIC yaml-cpp fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)
-target_link_libraries(whirl_common PRIVATE Boost::headers whirl_hdf5_c)
+target_link_libraries(whirl_common PRIVATE Boost::headers whirl_hdf5_c TBB::tbb)

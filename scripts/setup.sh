@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config git
   libeigen3-dev libsimbody-dev libsundials-dev libfftw3-dev libyaml-cpp-dev libcli11-dev
-  libhdf5-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
+  libhdf5-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libtbb-dev
   calculix-ccx
   libopenmpi-dev openmpi-bin
   slurmctld slurmd slurm-client munge

@@ -78,8 +78,7 @@ ModalModel withParameters(const ModalModel& base, const MapAxis& x, double vx, c
 
 double criticalDamping(const ModalModel& model, double V, const SolverOptions& opt, int* mode, double* f_hz, int ramp_steps,
                        bool* converged) {
-    SolverOptions o = opt;
-    o.threads = 1;
+    SolverOptions o = opt;  // its threads: nested in a map's parallelFor, they share the map's (whirl/parallel.hpp)
     o.refine_crossings = false;
     // track the branches from low speed up to V (a cold start at V alone can land on other roots)
     std::vector<double> speeds;

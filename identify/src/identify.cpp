@@ -109,7 +109,8 @@ PointTM identifyPoint(const propeller::PropellerDefinition& prop, const Identify
     sim::SimSettings ss = set.sim;
     ss.v = v;
     ss.pitch_075 = pitch_075;
-    ss.threads = 1;  // parallel over the runs instead (the blades of one run share one System)
+    ss.threads = 1;  // one System with all the blades per run (its integrator steps, and so the TM's round-off, are
+                     // those of the whole rotor); the parallelism is over the runs below
     ss.accuracy = identificationAccuracy(ss);
     sim::PropellerSimulation sim(prop, ss);
     PointTM out;

@@ -7,7 +7,6 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -107,9 +106,8 @@ void SweepPlan::compute(std::size_t k) const {
     if (specs_.empty()) throw Error("sweep: internal: a merged plan cannot compute points");
     const Point& p = points_[k];
     try {  // a point that fails (e.g. its trim) stops the sweep, naming it; the points finished so far are kept
-        ConfigSpec one = specs_[p.c];
-        one.set.threads = 1;  // parallel over the points
-        const PointTM pt = identifyConfigPoint(one, p.iv);
+        // the point's runs nested in the caller's parallelFor (its jobs cap them, whirl/parallel.hpp)
+        const PointTM pt = identifyConfigPoint(specs_[p.c], p.iv);
         tm::TransferMatrixSet t = assembleTmSet(specs_[p.c], {pt});
         t.inputs = p.key;
         tm::writeTmFile(path(k), t);
@@ -249,7 +247,7 @@ SweepResult sweep(const std::vector<ConfigSpec>& cases, const SweepOptions& opt)
     };
     writeRecord();
 
-    const int jn = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int jn = threadCount(opt.jobs);
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t n_done = n_reused, n_computed = 0;
     double busy = 0;  // summed wall time of the computed points
@@ -319,7 +317,7 @@ SweepResult sweep(const std::vector<ConfigSpec>& cases, const SweepOptions& opt)
     if (opt.distribute) {
         opt.distribute(plan, todo, jn, finished);
     } else {
-        parallelFor(todo.size(), std::min<int>(jn, std::max<std::size_t>(1, todo.size())), [&](std::size_t i) {
+        parallelFor(todo.size(), jn, [&](std::size_t i) {  // the points; threads left over go to their runs
             const auto p0 = std::chrono::steady_clock::now();
             plan.compute(todo[i]);
             finished(todo[i], std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count(), 0);

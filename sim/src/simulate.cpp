@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <thread>
 
 #include "propeller_sim_impl.hpp"
 #include "stepping.hpp"
@@ -24,8 +23,7 @@ std::vector<HubLoadSample> PropellerSimulation::simulate(const HubMotion& motion
     const int ns = static_cast<int>(std::floor((t_end - t_first) / dt_out + 1e-9)) + 1;
     const int nb = m.prop.n_blades;
     // blade groups: one System per group, the groups in parallel (SimSettings::threads)
-    const int ng = std::max(1, std::min(nb, m.set.threads > 0 ? m.set.threads
-                                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+    const int ng = std::max(1, std::min(nb, threadCount(m.set.threads)));
     std::vector<std::vector<int>> groups(ng);
     for (int k = 0; k < nb; ++k) groups[k % ng].push_back(k);
     std::vector<std::vector<HubLoadSample>> per(ng, std::vector<HubLoadSample>(ns));

@@ -209,8 +209,8 @@ PylonValidationResult validatePylon(const propeller::PropellerDefinition& prop, 
     std::vector<std::vector<sim::WhirlMode>> td(n);
     std::mutex progress_mutex;
     std::size_t done = 0;
-    const bool outer = n > 1;
-    parallelFor(n, outer ? s.threads : 1, [&](std::size_t iv) {
+    // the speeds in parallel, each speed's identification runs nested in the same loop (whirl/parallel.hpp)
+    parallelFor(n, s.threads, [&](std::size_t iv) {
         const double V = speeds[iv];
         PylonValidationPoint& pt = out.points[iv];
         pt.v = V;
@@ -225,7 +225,7 @@ PylonValidationResult validatePylon(const propeller::PropellerDefinition& prop, 
         identify::IdentifySettings is;
         is.sim = s.sim;
         is.pulse = s.pulse;
-        is.threads = outer ? 1 : s.threads;
+        is.threads = s.threads;
         tms[iv] = identify::identifyPoint(prop, is, V, pitch);
         pt.tm_wall_s = seconds(t0);
         const auto t1 = std::chrono::steady_clock::now();

@@ -24,7 +24,7 @@
 namespace whirl::dlm {
 
 struct AicOptions {
-    int threads = 0;  // threads over the receiving boxes (0: std::thread::hardware_concurrency)
+    int threads = 0;  // threads over the receiving boxes (0: all cores, whirl::threadCount)
 };
 
 // Steady vortex-lattice AIC (real, n x n), w / V per dCp, Mach 0 <= M < 1. Throws whirl::InputError

@@ -43,7 +43,7 @@ struct PylonValidationSettings {
     // time-domain pylon's own kinematics (pitch about y, then yaw about the pitched z); "none" = the thesis'
     // method (hub-fixed loads only), which misses it under shaft torque
     std::string steady_loads = "gimbal_pitch_yaw";
-    int threads = 0;                // speeds in parallel (0: all cores); results do not depend on it
+    int threads = 0;                // speeds and their identification runs in parallel (0: all cores); results do not depend on it
 };
 
 struct ModeComparison {
