@@ -23,6 +23,7 @@
 #endif
 
 #include "whirl/error.hpp"
+#include "whirl/parallel.hpp"
 
 namespace whirl::study::mpi {
 
@@ -53,6 +54,13 @@ namespace {
 bool g_init = false, g_announced = false;
 int g_rank = 0, g_size = 1;
 constexpr int kTagRequest = 11, kTagReply = 12, kTagFinished = 13;
+
+// One point on the calling queue thread only: the `--jobs` queue threads are the process's parallelism, so the
+// point's own runs must not open an arena of all cores each (a nested parallelFor under an outer cap of 1 runs
+// serially, whirl/parallel.hpp), as ranks share a node's cores.
+void computeAlone(const identify::SweepPlan& plan, std::size_t k) {
+    parallelFor(1, 1, [&](std::size_t) { plan.compute(k); });
+}
 
 void wait(MPI_Request& r) {  // MPI_Wait without spinning a core (the computing threads need them)
     int flag = 0;
@@ -156,7 +164,7 @@ identify::SweepDistributor distributor() {
                     if (k < 0) return;
                     const auto t0 = std::chrono::steady_clock::now();
                     try {
-                        plan.compute(static_cast<std::size_t>(k));
+                        computeAlone(plan, static_cast<std::size_t>(k));
                     } catch (const std::exception& e) {
                         spdlog::error("sweep: rank 0: {}: {}", plan.what(static_cast<std::size_t>(k)), e.what());
                         if (!failed.exchange(true)) code = exitCodeOf(e);
@@ -211,7 +219,7 @@ void work(const identify::SweepPlan& plan, int jobs) {
                 }
                 const auto t0 = std::chrono::steady_clock::now();
                 try {
-                    plan.compute(k);
+                    computeAlone(plan, k);
                 } catch (const std::exception& e) {
                     spdlog::error("sweep: rank {}: {}: {}", g_rank, plan.what(k), e.what());
                     if (!failed.exchange(true)) code = exitCodeOf(e);

@@ -1,5 +1,6 @@
 // The TM sets of a study: whole, one shard, or shared by MPI ranks (whirl/study/sweep.hpp).
 #include "whirl/study/sweep.hpp"
+#include "whirl/parallel.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -90,7 +91,7 @@ std::optional<identify::SweepResult> sweepStudy(const Study& st, const std::stri
         const identify::SweepPlan plan(configs, dir);  // the validation of rank 0
         const int code = mpi::awaitStart();
         if (code != 0) throw QuietExit{code};
-        mpi::work(plan, jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+        mpi::work(plan, threadCount(jobs));
         return std::nullopt;
     }
     std::size_t points = 0;
