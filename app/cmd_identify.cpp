@@ -39,8 +39,9 @@ using namespace whirl::identify;
 struct IdentifyOptions {
     std::string file, trim, blades = "modal", out, shape = "raised_cosine", linearity = "one", method = "pulse", step = "free";
     SpeedOptions speeds;
-    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = 30, amplitude = 5e-4, accuracy = identificationSimDefaults().accuracy;
-    int modes = 3, widths = 50, samples = 50, jobs = 0;
+    double pitch = 0, k_scale = 1, m_scale = 1, rho = -1, f_max = PulseSettings{}.f_max, amplitude = PulseSettings{}.amplitude,
+           accuracy = identificationSimDefaults().accuracy;
+    int modes = 3, widths = PulseSettings{}.record_widths, samples = PulseSettings{}.samples_per_width, jobs = 0;
     bool all_dofs = false, axial = false, json = false, cross_check = false, force = false;
     CLI::Option *pitch_opt = nullptr, *rho_opt = nullptr, *k_opt = nullptr, *m_opt = nullptr;
     std::vector<CLI::Option*> pulse_only;  // options of the pulse runs, refused with --method linear

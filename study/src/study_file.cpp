@@ -44,14 +44,14 @@ const Schema& pulseSchema() {
     static const Schema s = [] {
         Schema s("pulse", "Hub pulse of the identification (thesis Table 3.3; README, section \"whirl identify\").");
         s.choice("shape", {"raised_cosine", "gaussian"}, "Pulse shape").def("raised_cosine");
-        s.real("f_max", "Hz", "Band covered by the TM; the raised cosine is 1/f_max wide").def(30.0).positive();
-        s.real("amplitude", "m | rad", "Pulse amplitude").def(5e-4).positive();
+        s.real("f_max", "Hz", "Band covered by the TM; the raised cosine is 1/f_max wide").def(identify::PulseSettings{}.f_max).positive();
+        s.real("amplitude", "m | rad", "Pulse amplitude").def(identify::PulseSettings{}.amplitude).positive();
         s.integer("samples_per_width", "Output samples per pulse width (thesis: 402 "
                                        "fixed steps; 50 change H by ~1e-4)")
-            .def(50.0)
+            .def(static_cast<double>(identify::PulseSettings{}.samples_per_width))
             .atLeast(8)
             .atMost(100000);
-        s.integer("record_widths", "Record length in pulse widths").def(50.0).atLeast(2).atMost(1000);
+        s.integer("record_widths", "Record length in pulse widths").def(static_cast<double>(identify::PulseSettings{}.record_widths)).atLeast(2).atMost(1000);
         return s;
     }();
     return s;
