@@ -18,7 +18,7 @@
 #include "whirl/conventions.hpp"
 #include "whirl/dlm/aero.hpp"
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/io.hpp"
 

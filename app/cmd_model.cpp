@@ -15,7 +15,7 @@
 #include "whirl/airframe/modal.hpp"
 #include "whirl/conventions.hpp"
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/io.hpp"
 #include "whirl/limits.hpp"
 #include "whirl/propeller/mass_properties.hpp"
@@ -456,7 +456,7 @@ void registerModelCommands(CLI::App& app) {
         c->add_flag("--markdown", *md, "Markdown (as docs/model-files.md)");
         c->callback([=] {
             std::vector<const schema::Schema*> all = modelFileSchemas();
-            for (const auto* s : flutter::flutterFileSchemas()) all.push_back(s);  // kind: modal (flutter/)
+            for (const auto* s : flutter::flutterFileSchemas()) all.push_back(s);  // kind: modal (inputs/)
             for (const auto* s : airframe::airframeFileSchemas()) all.push_back(s);  // kind: airframe (airframe/)
             all.push_back(&studyFileSchema());                                     // kind: study (app/study.hpp)
             std::cout << (*md ? schema::toMarkdown(all, "Whirl model files") : schema::toText(all));

@@ -17,7 +17,7 @@
 #include "study.hpp"
 #include "whirl/error.hpp"
 #include "whirl/io.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/propeller/model_file.hpp"
 #include "whirl/validate/pylon_structure.hpp"
 #include "whirl/validate/pylon_validation.hpp"

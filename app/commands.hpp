@@ -12,7 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/io.hpp"
 
 namespace whirl::app {

@@ -1,8 +1,7 @@
 # whirl_flutter: frequency-domain flutter solvers (g-method, p-k), propeller models (Houbolt-Reed,
 # tabulated transfer matrices, added gyroscopic matrix), Theodorsen typical-section aerodynamics.
-# Depends on whirl_common, whirl_propeller (the Houbolt-Reed inputs of propeller files), whirl_dlm (doublet-lattice
-# aerodynamics of `aero: kind dlm`) and whirl_nastran (NASTRAN modal structures) only (never on sim/ or identify/,
-# SPEC §2).
+# Depends on whirl_common and whirl_tm only (never on sim/ or identify/, SPEC §2); the modal model files are read
+# by whirl_inputs (inputs/).
 add_library(whirl_flutter
   src/propeller_model.cpp
   src/tabulated_propeller.cpp
@@ -11,7 +10,6 @@ add_library(whirl_flutter
   src/sum_propeller.cpp
   src/hub_transforms.cpp
   src/houbolt_reed.cpp
-  src/hr_propeller_file.cpp
   src/aero.cpp
   src/model.cpp
   src/assignment.cpp
@@ -22,13 +20,10 @@ add_library(whirl_flutter
   src/flutter_points.cpp
   src/divergence.cpp
   src/convergence.cpp
-  src/model_file.cpp
-  src/nastran_structure.cpp
-  src/dlm_aero.cpp
   src/stability_map.cpp)
 target_include_directories(whirl_flutter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_tm whirl_dlm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads PRIVATE whirl_nastran whirl_propeller)
+target_link_libraries(whirl_flutter PUBLIC whirl_common whirl_tm Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads)
 # flutter/ never includes Simbody (SPEC §9), so Eigen's internal range checks may be switched off here
 # (NDEBUG itself stays undefined project-wide).
 target_compile_definitions(whirl_flutter PRIVATE EIGEN_NO_DEBUG)

@@ -43,6 +43,8 @@ add_subdirectory(cli)
 add_subdirectory(tm)
 # Flutter solvers, model files and the flutter CLI.
 add_subdirectory(flutter)
+# The modal-model-file reader (whirl_inputs).
+add_subdirectory(inputs)
 add_subdirectory(nastran)
 add_subdirectory(dlm)
 add_subdirectory(airframe)

@@ -7,7 +7,7 @@ whirl_add_test(test_airframe whirl_airframe TIMEOUT 900
   test_airframe_calculix.cpp
   test_airframe_file.cpp
   test_airframe_strips.cpp)
-target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_flutter fmt::fmt)
+target_link_libraries(test_airframe PRIVATE whirl_nastran whirl_inputs whirl_flutter fmt::fmt)
 
 # `whirl modes` / `whirl describe` on models/aircraft/ and `whirl flutter` on the tuned configurations (the real binary)
 add_executable(test_airframe_cli test_airframe_cli.cpp test_tuned_aircraft.cpp)

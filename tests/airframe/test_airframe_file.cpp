@@ -21,7 +21,7 @@
 #include "whirl/airframe/export.hpp"
 #include "whirl/airframe/modal.hpp"
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/nastran/basic_modes.hpp"
 #include "whirl/nastran/bdf.hpp"

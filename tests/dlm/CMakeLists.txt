@@ -17,7 +17,7 @@ target_include_directories(test_dlm PRIVATE ${PROJECT_SOURCE_DIR}/dlm/src)
 # binary, as tests/cli): the same Goland wing as test_goland.cpp through the file and the program.
 if(TARGET whirl)
   add_executable(test_dlm_model test_dlm_model.cpp)
-  target_link_libraries(test_dlm_model PRIVATE whirl_flutter whirl_dlm whirl_nastran GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
+  target_link_libraries(test_dlm_model PRIVATE whirl_inputs whirl_flutter whirl_dlm whirl_nastran GTest::gtest_main nlohmann_json::nlohmann_json fmt::fmt)
   target_compile_definitions(test_dlm_model PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_dlm_model whirl)
   gtest_discover_tests(test_dlm_model TEST_PREFIX "dlm_model." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

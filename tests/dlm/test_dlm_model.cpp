@@ -16,7 +16,7 @@
 #include "whirl/dlm/spline.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/aero.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/nastran/bdf.hpp"

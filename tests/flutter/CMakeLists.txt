@@ -6,17 +6,15 @@ add_executable(test_flutter
   test_tracking.cpp
   test_propeller.cpp
   test_bad_input.cpp
-  test_model_file.cpp
-  test_model_units.cpp
   test_stability_map.cpp
   test_solver_trust.cpp
-  test_nastran_model.cpp
   test_tm_checks.cpp
   test_steady_loads.cpp
   test_divergence.cpp
   test_pk_terms.cpp
   test_cubic_spline.cpp)
-target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_nastran GTest::gtest_main)
+# test_tm_checks.cpp and test_steady_loads.cpp read model files (whirl_inputs) next to the propeller terms they test
+target_link_libraries(test_flutter PRIVATE whirl_flutter whirl_inputs GTest::gtest_main)
 target_include_directories(test_flutter PRIVATE ${PROJECT_SOURCE_DIR}/flutter/src)  # the private cubic_spline.hpp
 target_compile_definitions(test_flutter PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)
@@ -24,7 +22,7 @@ gtest_discover_tests(test_flutter DISCOVERY_TIMEOUT 60)
 # `whirl hr / flutter / map` end to end (the real binary) against the library.
 if(TARGET whirl)
   add_executable(test_flutter_cli test_flutter_cli.cpp)
-  target_link_libraries(test_flutter_cli PRIVATE whirl_flutter whirl_nastran whirl_common GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(test_flutter_cli PRIVATE whirl_inputs whirl_flutter whirl_nastran whirl_common GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_flutter_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_flutter_cli whirl)
   gtest_discover_tests(test_flutter_cli TEST_PREFIX "flutter_cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

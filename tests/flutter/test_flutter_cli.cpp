@@ -9,8 +9,8 @@
 // 2-DOF flutter mode, the DMIG round trip) do not depend on that function.
 #include "whirl/checksum.hpp"
 #include "whirl/error.hpp"
-#include "whirl/flutter/hr_propeller_file.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/hr_propeller_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/conventions.hpp"

@@ -6,7 +6,7 @@
 // evaluated numerically from finite rotation matrices (independent of the closed forms in
 // flutter/src/steady_loads.cpp), and the model-file key against the TM file's recorded trim torque.
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/propeller.hpp"
 #include "tm_sample.hpp"
 #include "whirl/tm/file.hpp"

@@ -6,7 +6,7 @@
 // every attribute checked is recorded in PropellerInfo::checks (for flutter.json). The masks applied by the
 // loader are the common TM ops' (whirl/tm/ops.hpp), the same as `whirl tm mask`.
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "pylon.hpp"
 #include "tm_sample.hpp"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/tm/file.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // libFuzzer target: CSV matrix files of modal model files (`mass_file:`; rows per line, numbers separated by
-// commas, semicolons, tabs or blanks, '#' comments; flutter/src/model_file.cpp). The bytes become the mass
+// commas, semicolons, tabs or blanks, '#' comments; inputs/src/record_matrix.cpp). The bytes become the mass
 // file of a fixed 2-mode model; a matrix of the wrong size is an InputError like any bad number.
 #include "fuzz_util.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const std::string model = (whirl::fuzz::scratchDir() / "csv_model.yaml").string();

@@ -3,7 +3,7 @@
 // targets); the propeller files of the seed corpus (propeller.yaml, x.yaml) are there, a fixed small rotor, so
 // the `model: hr` path is exercised too.
 #include "fuzz_util.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 
 namespace {
 // 3 blades, R = 1 m, Omega = 100 rad/s, chord 0.1 m tapering to 0.08 m

@@ -1,5 +1,5 @@
 // What the Houbolt-Reed propeller (rigid blades, strip theory; thesis §2.3.2, Eq. 2.16-2.19) takes from a propeller
-// file. Plain data of this library; whirl_flutter turns it into its HouboltReedParams (whirl/flutter/hr_propeller_file.hpp).
+// file. Plain data of this library; whirl_inputs turns it into flutter::HouboltReedParams (whirl/inputs/hr_propeller_file.hpp).
 #pragma once
 
 #include <string>

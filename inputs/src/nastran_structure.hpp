@@ -1,6 +1,6 @@
 // The structure of a modal model file given as NASTRAN output (`structure: {format: nastran, ...}`):
 // generalised matrices from OP4, hub modes of the propeller grids from the SOL 103 punch eigenvectors and
-// the bulk data's coordinate systems (whirl_nastran), in SI. Private to flutter/src (model_file.cpp).
+// the bulk data's coordinate systems (whirl_nastran), in SI. Private to inputs/src (structure_input.cpp).
 #pragma once
 
 #include "whirl/flutter/types.hpp"

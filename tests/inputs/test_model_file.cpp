@@ -1,4 +1,4 @@
-// Modal model files (`kind: modal`, flutter/model_file.hpp).
+// Modal model files (`kind: modal`, inputs/model_file.hpp).
 // References:
 //  - models/2dof.yaml must be the 2-DOF pylon of SPEC §4 / thesis Table 3.1 (Phi_hub as SPEC §4 states):
 //    the parsed model equals the hand-built one of tests/flutter/pylon.hpp and gives the same flutter point;
@@ -14,8 +14,8 @@
 #include "whirl/dlm/aero.hpp"
 #include "whirl/error.hpp"
 #include "whirl/flutter/aero.hpp"
-#include "whirl/flutter/hr_propeller_file.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/hr_propeller_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/hdf5_io.hpp"
 #include "whirl/tm/file.hpp"

@@ -1,12 +1,12 @@
 // Adapter between the modal model file and whirl_dlm (`aero: {kind: dlm, ...}`): the structural grids of the
 // splines (inline `aero.grids` / `aero.grid_modes`, or the NASTRAN punch eigenvectors), the Q(k) table of
 // whirl::dlm::buildModelAero (cached in HDF5) and the tabulated-Q(k) model the flutter solvers use.
-// Private to flutter/src (model_file.cpp); the DLM itself lives in dlm/.
+// Private to inputs/src (structure_input.cpp); the DLM itself lives in dlm/.
 #pragma once
 
 #include "whirl/dlm/model_input.hpp"
 #include "whirl/flutter/aero.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/record.hpp"
 
 #include <functional>
@@ -15,7 +15,7 @@
 namespace whirl::flutter::detail {
 
 // `key` inline or `key_file` (CSV or FILE.h5:/dataset) of record r, rows x cols (0: any); empty when absent and
-// not required (model_file.cpp's reader).
+// not required (record_matrix.hpp's matrixOrFile).
 using MatrixReader = std::function<MatXd(const schema::Record& r, const std::string& key, bool required, int rows, int cols)>;
 
 // Throws the InputError of spline grid `id` at the first spline of `in` that names it (aero.splines[i].grids[j]).

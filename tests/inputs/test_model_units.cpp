@@ -13,7 +13,7 @@
 
 #include "whirl/error.hpp"
 #include "whirl/flutter/aero.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/schema.hpp"
 
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // The Houbolt-Reed parameters of a propeller model file, from whirl_propeller's Houbolt-Reed inputs.
-#include "whirl/flutter/hr_propeller_file.hpp"
+#include "whirl/inputs/hr_propeller_file.hpp"
 
 #include "whirl/propeller/hr_inputs.hpp"
 

@@ -1,11 +1,15 @@
 // Modal model files (`kind: modal`, YAML): the structural model of the flutter equation, its propeller
-// attachments and optional airframe aerodynamics, declared with the schema layer (docs/model-files.md).
+// attachments and optional airframe aerodynamics, declared with the schema layer (whirl/inputs/modal_schema.hpp,
+// docs/model-files.md). whirl_inputs reads them into the types of whirl_flutter (the solver); the namespace stays
+// whirl::flutter, as for the callers before the reader left flutter/.
 //
-// flutter/ never links sim/ (SPEC §2): a propeller model file (`model: hr` with `propeller_file`) is read with
-// whirl_propeller (hrParamsFromPropellerFile, whirl/flutter/hr_propeller_file.hpp), like everything else (CSV/HDF5
-// matrices, TM files, derivative sets) here.
+// inputs/ never links sim/ or identify/ (SPEC §2): a propeller model file (`model: hr` with `propeller_file`) is
+// read with whirl_propeller (hrParamsFromPropellerFile, whirl/inputs/hr_propeller_file.hpp), like everything else
+// (CSV/HDF5 matrices, TM files, derivative sets) here. The parts, one per file in inputs/src: the structure
+// (structure_input.cpp), the attachments (attachment_input.cpp), the TM attachment checks (tm_attachment.cpp),
+// the airframe aerodynamics (airframe_aero_input.cpp, dlm_aero.cpp); model_file.cpp orchestrates them.
 //
-// NASTRAN structures (`structure.format: nastran`, issue 10 §1; flutter/src/nastran_structure.cpp, read with
+// NASTRAN structures (`structure.format: nastran`, issue 10 §1; inputs/src/nastran_structure.cpp, read with
 // whirl_nastran): MHH, KHH, optional BHH and K4HH from the OP4 file (square over all modes of the punch file,
 // MHH symmetric positive definite on the selection, KHH symmetric), the modes selected by `modes` (NASTRAN
 // numbers), the hub modes of each attachment from the punch eigenvectors of its `grid`, turned from the grid's
@@ -26,6 +30,7 @@
 #include "whirl/flutter/model.hpp"
 #include "whirl/flutter/propeller.hpp"
 #include "whirl/flutter/solver.hpp"
+#include "whirl/inputs/modal_schema.hpp"
 #include "whirl/schema.hpp"
 
 #include <string>
@@ -74,9 +79,6 @@ struct ModalModelFile {
     bool accept_unconverged = false;  // flutter.accept_unconverged: exit 0 although the critical speed is not trustworthy
     int line_speeds = 0;  // line of the flutter section (for errors about speeds)
 };
-
-const schema::Schema& modalFileSchema();
-std::vector<const schema::Schema*> flutterFileSchemas();  // for `whirl schema` / docs/model-files.md
 
 // Parse and validate; every error names file, line and key (whirl::InputError), a missing propeller file the
 // model file, line and key of its `propeller_file`. Paths in the file are relative to `path`.

@@ -13,7 +13,7 @@
 #include "pylon.hpp"
 
 #include "whirl/error.hpp"
-#include "whirl/flutter/model_file.hpp"
+#include "whirl/inputs/model_file.hpp"
 #include "whirl/flutter/solver.hpp"
 #include "whirl/tm/file.hpp"
 #include "whirl/tm/ops.hpp"

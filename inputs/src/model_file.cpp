@@ -1,0 +1,115 @@
+// Modal model files: the reader, an orchestrator of the parts (see model_file.hpp): the schema
+// (modal_schema.cpp), the flutter settings (here), the structure (structure_input.cpp), the propeller attachments
+// (attachment_input.cpp, tm_attachment.cpp) and the airframe aerodynamics (airframe_aero_input.cpp); and the
+// check of a speed list against the model.
+#include "whirl/inputs/model_file.hpp"
+
+#include "whirl/checksum.hpp"
+#include "whirl/error.hpp"
+#include "whirl/io.hpp"
+#include "whirl/record.hpp"
+#include "whirl/tm/units.hpp"
+#include "whirl/yaml_text.hpp"
+
+#include "airframe_aero_input.hpp"
+#include "attachment_input.hpp"
+#include "structure_input.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+
+namespace whirl::flutter {
+using schema::Record;
+
+ModalModelFile loadModalModelFile(const std::string& path) {
+    return parseModalModelText(schema::readTextFile(path), path);
+}
+
+ModalModelFile parseModalModelText(const std::string& text, const std::string& path) {
+    detail::refuseOldLagKey(text, path);
+    const Record r = Record::parseText(text, path, modalFileSchema());
+    ModalModelFile out;
+    out.file = path;
+    out.text = text;
+    out.hash = hashText(text);
+    out.name = r.text("name");
+    out.description = r.text("description");
+    out.units = r.text("units");
+    // one table of unit factors for the structure, the hub modes, the aerodynamics and the TMs (whirl/tm/units.hpp)
+    const tm::UnitFactors uf = tm::unitFactorsToSi(out.units);
+    const double lFactor = uf.length, qFactor = uf.volume;
+
+    // ---- flutter settings ----
+    const Record fl = r.object("flutter");
+    out.rho = fl.real("rho");
+    const bool flutterRhoGiven = fl.has("rho");
+    out.method = fl.text("method") == "pk" ? Method::PK : Method::GMethod;
+    out.accept_unconverged = fl.boolean("accept_unconverged");
+    out.line_speeds = fl.line();
+    {
+        const double v0 = fl.real("v_min"), v1 = fl.real("v_max");
+        const int nv = fl.integer("n_speeds");
+        if (!(v1 > v0)) fl.fail("v_max", fmt::format("must be > v_min = {:g} m/s", v0), fmt::format("{:g}", v1));
+        for (int i = 0; i < nv; ++i) out.speeds.push_back(v0 + (v1 - v0) * i / (nv - 1));
+    }
+
+    // ---- structure ----
+    const Record st = r.object("structure");
+    const std::vector<Record> props = r.has("propellers") ? r.objects("propellers") : std::vector<Record>{};
+    const Record ae = r.object("aero");
+    std::optional<dlm::ModelAeroInput> dlmIn;  // read before the structure: a NASTRAN structure reads its spline grids
+    if (ae.text("kind") == "dlm") dlmIn = dlm::readModelAero(ae, lFactor, path);
+    const detail::StructureInput s = detail::readStructure(st, props, ae, dlmIn, uf, out);
+
+    // ---- propellers ----
+    detail::readAttachments(props, s, lFactor, flutterRhoGiven, out);
+
+    // ---- airframe aerodynamics ----
+    detail::readAirframeAero(ae, dlmIn, s, lFactor, qFactor, out);
+    try {
+        out.model.validate();
+    } catch (const Error& e) {
+        throw InputError(path, 1, "", e.what());
+    }
+    return out;
+}
+
+void checkSpeeds(const ModalModelFile& m, const std::vector<double>& speeds, const std::string& origin) {
+    if (speeds.empty()) throw InputError(origin, 0, "speeds", "the speed list is empty");
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+        if (!std::isfinite(speeds[i]) || speeds[i] < 0.0)
+            throw InputError(origin, 0, "speeds", "speeds must be finite and >= 0 m/s", fmt::format("{:g}", speeds[i]));
+        if (i > 0 && !(speeds[i] > speeds[i - 1]))
+            throw InputError(origin, 0, "speeds", "speeds must increase strictly", fmt::format("{:g} after {:g}", speeds[i], speeds[i - 1]));
+    }
+    if (m.model.aero && !(speeds.front() > 0.0))
+        throw InputError(origin, 0, "speeds", "airframe aerodynamics need V > 0 (reduced frequency omega b / V)", "0");
+    if (m.dlm && m.model.aero) {
+        // at the lowest speed the roots lie near the structural frequencies: k = omega b / V_min must be in the list
+        VecXd w;
+        MatXd shapes;
+        structuralModes(m.model, w, shapes);
+        const double wmax = w.size() ? w.cwiseAbs().maxCoeff() : 0.0;
+        const double kneed = wmax * m.model.aero->ref_length / speeds.front(), klast = m.dlm->input.k_list.back();
+        if (kneed > klast)
+            throw InputError(m.file, m.dlm->input.k_list_line, "aero.k_list",
+                             fmt::format("the reduced frequencies must reach k = omega_max b / V_min = {:.4g} (highest structural "
+                                         "frequency {:.4g} rad/s at the lowest speed {:g} m/s of {}); extend k_list or start the "
+                                         "speeds higher",
+                                         kneed, wmax, speeds.front(), origin),
+                             fmt::format("last k {:g}", klast));
+    }
+    for (const auto& p : m.propellers) {
+        if (p.model != "tm" || p.v_extrapolation) continue;
+        if (speeds.back() > p.tm_v_max * (1.0 + 1e-12))
+            throw InputError(m.file, p.line, p.key + ".tm_file",
+                             fmt::format("the speeds ({}) reach {:g} m/s, above the TM file's last speed {:g} m/s ({}); set "
+                                         "v_extrapolation: true or extend the TM",
+                                         origin, speeds.back(), p.tm_v_max, p.source),
+                             fmt::format("{:g} m/s", speeds.back()));
+    }
+}
+
+}  // namespace whirl::flutter

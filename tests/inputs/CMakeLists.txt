@@ -1,0 +1,11 @@
+# whirl_inputs tests: the modal-model-file reader (schema, units, matrix files, structure inline and from NASTRAN
+# output, propeller attachments, airframe aerodynamics); each file cites the reference it checks against.
+# The 2-DOF pylon fixture is shared with the solver tests (tests/flutter/pylon.hpp).
+add_executable(test_inputs
+  test_model_file.cpp
+  test_model_units.cpp
+  test_nastran_model.cpp)
+target_link_libraries(test_inputs PRIVATE whirl_inputs whirl_nastran GTest::gtest_main)
+target_include_directories(test_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tests/flutter)  # pylon.hpp
+target_compile_definitions(test_inputs PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_inputs DISCOVERY_TIMEOUT 60)
