@@ -1,11 +1,22 @@
-# The `whirl` command-line program. Each subcommand lives in its own cmd_*.cpp and registers itself
-# through app/commands.hpp.
+# The `whirl` command-line program. Each subcommand lives in its own cmd_<command>.cpp (the study commands in
+# cmd_study.cpp) and registers itself through app/commands.hpp; options.cpp holds the helpers they share.
 add_executable(whirl
   main.cpp
-  cmd_model.cpp
-  cmd_sim.cpp
+  options.cpp
+  model_summary.cpp
+  cmd_modes.cpp
+  cmd_describe.cpp
+  cmd_schema.cpp
+  sim_options.cpp
+  cmd_trim.cpp
+  cmd_simulate.cpp
+  model_outputs.cpp
+  cmd_hr.cpp
   cmd_flutter.cpp
+  cmd_macx.cpp
+  cmd_map.cpp
   cmd_identify.cpp
+  cmd_tm.cpp
   cmd_study.cpp
   cmd_validate.cpp
   cmd_aero.cpp

@@ -17,6 +17,9 @@
 
 namespace whirl::app {
 
+// The helpers the commands share live in options.cpp (this header declares them), the flutter analyses in their
+// commands' files (cmd_flutter.cpp, cmd_map.cpp, cmd_macx.cpp), the airframe export in cmd_modes.cpp.
+
 // Print a JSON summary on stdout (pretty, stable key order as inserted).
 void printJson(const nlohmann::ordered_json& j);
 
@@ -82,13 +85,21 @@ nlohmann::ordered_json analyseMap(const std::string& file, double V, const std::
                                   const std::string& outdir, bool force = false);
 
 
-// Each cmd_*.cpp provides one of these; main.cpp calls them all.
-void registerModelCommands(CLI::App& app);     // modes, describe, schema
-void registerSimCommands(CLI::App& app);       // trim, simulate
-void registerFlutterCommands(CLI::App& app);   // hr, flutter, map
-void registerIdentifyCommands(CLI::App& app);  // identify, tm
-void registerStudyCommands(CLI::App& app);     // sweep, run
-void registerValidateCommand(CLI::App& app);   // validate
-void registerAeroCommand(CLI::App& app);       // aero
+// Each cmd_<command>.cpp provides one of these (cmd_study.cpp: the study commands); main.cpp calls them all, in
+// this order (the order of `whirl --help`).
+void registerModesCommand(CLI::App& app);     // modes
+void registerDescribeCommand(CLI::App& app);  // describe
+void registerSchemaCommand(CLI::App& app);    // schema
+void registerTrimCommand(CLI::App& app);      // trim
+void registerSimulateCommand(CLI::App& app);  // simulate
+void registerHrCommand(CLI::App& app);        // hr
+void registerFlutterCommand(CLI::App& app);   // flutter
+void registerMacxCommand(CLI::App& app);      // macx
+void registerMapCommand(CLI::App& app);       // map
+void registerIdentifyCommand(CLI::App& app);  // identify
+void registerTmCommand(CLI::App& app);        // tm
+void registerStudyCommands(CLI::App& app);    // sweep, run
+void registerValidateCommand(CLI::App& app);  // validate
+void registerAeroCommand(CLI::App& app);      // aero
 
 }  // namespace whirl::app

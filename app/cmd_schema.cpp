@@ -1,0 +1,29 @@
+// `whirl schema`: the model-file reference (every key with type, unit, default, range) of every file kind, as text
+// or as the Markdown of docs/model-files.md.
+#include <iostream>
+
+#include "commands.hpp"
+#include "study.hpp"
+#include "whirl/airframe/airframe_file.hpp"
+#include "whirl/inputs/modal_schema.hpp"
+#include "whirl/propeller/model_schema.hpp"
+#include "whirl/schema.hpp"
+#include "whirl/schema_doc.hpp"
+
+namespace whirl::app {
+using namespace whirl::propeller;
+
+void registerSchemaCommand(CLI::App& app) {
+    auto* c = app.add_subcommand("schema", "Print the model-file reference (every key with type, unit, default, range).");
+    auto md = std::make_shared<bool>(false);
+    c->add_flag("--markdown", *md, "Markdown (as docs/model-files.md)");
+    c->callback([=] {
+        std::vector<const schema::Schema*> all = modelFileSchemas();
+        for (const auto* s : flutter::flutterFileSchemas()) all.push_back(s);  // kind: modal (inputs/)
+        for (const auto* s : airframe::airframeFileSchemas()) all.push_back(s);  // kind: airframe (airframe/)
+        all.push_back(&studyFileSchema());                                     // kind: study (app/study.hpp)
+        std::cout << (*md ? schema::toMarkdown(all, "Whirl model files") : schema::toText(all));
+    });
+}
+
+}  // namespace whirl::app

@@ -1,0 +1,61 @@
+// What the outputs of runs on modal model files share (see model_outputs.hpp).
+#include "model_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include "whirl/conventions.hpp"
+#include "whirl/io.hpp"
+
+namespace whirl::app {
+using nlohmann::ordered_json;
+using namespace whirl::flutter;
+
+ordered_json conventionsJson() {
+    return {{"frame", kFrameP},
+            {"dof_order", {"x", "y", "z", "phi", "theta", "psi"}},
+            {"load_order", {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}},
+            {"load_sign", kLoadSign},
+            {"unit_system", kUnitSystem}};
+}
+
+std::string modeName(const ModalModelFile& m, int j) {
+    return j < static_cast<int>(m.model.mode_names.size()) && !m.model.mode_names[j].empty() ? m.model.mode_names[j]
+                                                                                             : fmt::format("mode {}", j + 1);
+}
+
+ordered_json inputsJson(const ModalModelFile& m, const std::string& method, double rho) {
+    ordered_json props = ordered_json::array();
+    for (const auto& p : m.propellers)
+        props.push_back({{"name", p.name}, {"model", p.model}, {"source", p.source}, {"description", p.description},
+                         {"added_polar_inertia_kg_m2", p.added_polar_inertia},
+                         {"tm_checks", p.checks}});  // TM attributes checked against the attachment and the run (issue 10 §2)
+    return {{"file", m.file},
+            {"name", m.name},
+            {"model_hash", m.hash},
+            {"whirl_version", whirl::version()},
+            {"method", method},
+            {"rho_kg_m3", rho},
+            {"n_modes", m.model.size()},
+            {"file_units", m.units},
+            {"airframe_aero", m.aero_kind},
+            {"airframe_aero_dlm", m.dlm ? ordered_json{{"mach", m.dlm->input.mach},
+                                                       {"b_ref_m", m.dlm->input.b_ref},
+                                                       {"k_list", m.dlm->input.k_list},
+                                                       {"n_boxes", m.dlm->input.lattice->size()},
+                                                       {"q_cache", {{"file", m.dlm->input.cache_path},
+                                                                    {"key", m.dlm->key},
+                                                                    {"status", m.dlm->cache_status}}}}
+                                        : ordered_json(nullptr)},
+            {"propellers", props},
+            {"model_warnings", m.warnings},  // inputs implausible for the declared units (logged when read)
+            {"conventions", conventionsJson()}};
+}
+
+std::string csvHeader(const ModalModelFile& m, const std::string& method, double rho) {
+    return fmt::format(
+        "# whirl {} | model {} (hash {}) | method {} | rho {:g} kg/m^3 | units SI | frame P per propeller ({}) | DOF order "
+        "x,y,z,phi,theta,psi\n",
+        whirl::version(), m.file, m.hash, method, rho, kFrameP);
+}
+
+}  // namespace whirl::app
