@@ -1,17 +1,28 @@
-# The `whirl` command-line program. Each subcommand lives in its own cmd_*.cpp and registers itself
-# through app/commands.hpp.
+# The `whirl` command-line program. Each subcommand lives in its own cmd_<command>.cpp (the study commands in
+# cmd_study.cpp) and registers itself through app/commands.hpp; options.cpp holds the helpers they share.
 add_executable(whirl
   main.cpp
-  cmd_model.cpp
-  cmd_sim.cpp
+  options.cpp
+  model_summary.cpp
+  cmd_modes.cpp
+  cmd_describe.cpp
+  cmd_schema.cpp
+  sim_options.cpp
+  cmd_trim.cpp
+  cmd_simulate.cpp
+  model_outputs.cpp
+  cmd_hr.cpp
   cmd_flutter.cpp
+  cmd_macx.cpp
+  cmd_map.cpp
   cmd_identify.cpp
+  cmd_tm.cpp
   cmd_study.cpp
   cmd_validate.cpp
   cmd_aero.cpp
   nastran_export.cpp
   data_dir.cpp)
-target_link_libraries(whirl PRIVATE whirl_study whirl_validate whirl_identify whirl_sim whirl_propeller whirl_flutter whirl_airframe whirl_nastran whirl_tm whirl_common CLI11::CLI11)
+target_link_libraries(whirl PRIVATE whirl_study whirl_validate whirl_identify whirl_sim whirl_propeller whirl_inputs whirl_flutter whirl_airframe whirl_nastran whirl_tm whirl_common CLI11::CLI11)
 # Installed layout (GNUInstallDirs): bin/whirl, share/whirl/{models,scripts}, share/doc/whirl (README, LICENSE,
 # CHANGELOG, docs/). The program finds models and scripts relative to its own location (app/data_dir.cpp); in
 # the build tree a file next to the executable names the source tree, so an installed copy never depends on it.
