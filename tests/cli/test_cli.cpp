@@ -1,3 +1,4 @@
+// Longer than 600 lines by design: one suite per command of the program, each case a short independent run.
 // Command-line tests: they run the real `whirl` binary (WHIRL_EXE, the CMake target's file) as a user
 // would, with stdout, stderr and the exit code captured separately, and check
 //   * bad model files: exit code 2 (input error) and a message `FILE:LINE: key 'path': rule` on stderr

@@ -1,3 +1,4 @@
+// Longer than 600 lines by design: one suite per command of the program, each case a short independent run.
 // Study commands (issues 4 and 6), run as a user would run them:
 //   * `whirl sweep`: a sweep killed (SIGKILL) in the middle leaves no corrupt file; the rerun reuses every
 //     finished point and recomputes only the rest; the TM files equal those of an uninterrupted run bit for

@@ -1,3 +1,4 @@
+// Longer than 600 lines by design: the end-to-end cases of the three flutter commands share one fixture.
 // `whirl hr`, `whirl flutter`, `whirl map` end to end (the real binary) against the library.
 // References: issue 5 (CLI and outputs); SPEC §4 for models/2dof.yaml.
 // The suite FlutterCliPlumbing compares the command line with the library path on the same inputs: the Houbolt-Reed
