@@ -1,5 +1,6 @@
 # whirl_nastran: readers and writers of the NASTRAN files a user brings for a modal model: OUTPUT4 (.op4)
-# matrices, SOL 103 punch (.pch) eigenvectors, bulk data (GRID and coordinate-system cards; DMIG matrices).
+# matrices, SOL 103 punch (.pch) eigenvectors, bulk data (GRID and coordinate-system cards; DMIG matrices;
+# the SOL 145 aerodynamic and flutter cards).
 # Depends on whirl_common (errors) and Eigen only.
 add_library(whirl_nastran
   src/text.cpp
@@ -8,6 +9,7 @@ add_library(whirl_nastran
   src/punch.cpp
   src/bdf_fields.cpp
   src/bdf.cpp
+  src/aero_cards.cpp
   src/dmig.cpp
   src/coord.cpp
   src/basic_modes.cpp)

@@ -27,38 +27,7 @@ const std::vector<std::string> kCord1Fields = {"CIDA", "G1A", "G2A", "G3A", "CID
 // GRDSET: fields 3, 7, 8 and 9 are the defaults of the same fields of GRID; fields 2, 4, 5 and 6 are blank
 const std::vector<std::string> kGrdsetFields = {"", "CP", "", "", "", "CD", "PS", "SEID"};
 
-// Reads typed fields of one card and names them in errors: "GRID 1001 field 4 (X1)".
-class CardFields : public detail::CardFieldReader {
-public:
-    CardFields(const BulkCard& card, const std::vector<std::string>& names) : CardFieldReader(card), names_(names) {}
-
-    // names the card by its ID in later errors, and rejects fields past the card's last one
-    void setId(long long id) {
-        id_ = id;
-        rejectExtraFields();
-    }
-    void rejectExtraFields() const {
-        for (std::size_t i = names_.size(); i < card_.fields.size(); ++i)
-            if (!card_.fields[i].text.empty())
-                fail(i, fmt::format("{} takes {} data fields; this one is extra", card_.name, names_.size()),
-                     quoted(card_.fields[i].text));
-    }
-
-    std::string key(std::size_t i) const override {
-        std::string k = card_.name;
-        if (id_) k += fmt::format(" {}", *id_);
-        if (i < 8)
-            k += fmt::format(" field {}", i + 2);
-        else
-            k += fmt::format(" continuation {} field {}", i / 8, i % 8 + 2);
-        if (i < names_.size() && !names_[i].empty()) k += " (" + names_[i] + ")";
-        return k;
-    }
-
-private:
-    const std::vector<std::string>& names_;
-    std::optional<long long> id_;
-};
+using CardFields = detail::NamedCardFields;
 
 struct CordDef {
     int id = 0;
@@ -310,8 +279,12 @@ private:
 
 }  // namespace
 
+BulkData detail::resolveBulkCards(const std::vector<BulkCard>& cards) {
+    return BulkResolver().run(cards);
+}
+
 BulkData parseBdf(const std::string& text, const std::string& file) {
-    return BulkResolver().run(detail::splitBulkCards(text, file));
+    return detail::resolveBulkCards(detail::splitBulkCards(text, file));
 }
 
 BulkData readBdf(const std::string& path) {

@@ -12,6 +12,7 @@
 
 #include "text.hpp"
 #include "whirl/error.hpp"
+#include "whirl/nastran/bdf.hpp"
 
 namespace whirl::nastran::detail {
 
@@ -82,6 +83,51 @@ public:
 protected:
     const BulkCard& card_;
 };
+
+// CardFieldReader whose keys name the card by its ID and each field by its QRG name: "GRID 1001 field 4
+// (X1)", "FLFACT 3 continuation 1 field 2 (F8)". Fields past the named ones are list entries listName1,
+// listName2, ... when listName is given (SET1 G1 G2 ..., FLFACT F1 F2 ...), else unnamed.
+class NamedCardFields : public CardFieldReader {
+public:
+    NamedCardFields(const BulkCard& card, std::vector<std::string> names, std::string listName = {})
+        : CardFieldReader(card), names_(std::move(names)), listName_(std::move(listName)) {}
+
+    // names the card by its ID in later errors, and rejects fields past the card's last one (when it has no list)
+    void setId(long long id) { setLabel(std::to_string(id)); }
+    void setLabel(const std::string& label) {
+        label_ = label;
+        if (listName_.empty()) rejectExtraFields();
+    }
+    void rejectExtraFields() const {
+        for (std::size_t i = names_.size(); i < card_.fields.size(); ++i)
+            if (!card_.fields[i].text.empty())
+                fail(i, fmt::format("{} takes {} data fields; this one is extra", card_.name, names_.size()),
+                     quoted(card_.fields[i].text));
+    }
+
+    std::string key(std::size_t i) const override {
+        std::string k = card_.name;
+        if (!label_.empty()) k += " " + label_;
+        if (i < 8)
+            k += fmt::format(" field {}", i + 2);
+        else
+            k += fmt::format(" continuation {} field {}", i / 8, i % 8 + 2);
+        if (i < names_.size() && !names_[i].empty())
+            k += " (" + names_[i] + ")";
+        else if (i >= names_.size() && !listName_.empty())
+            k += fmt::format(" ({}{})", listName_, i - names_.size() + 1);
+        return k;
+    }
+
+private:
+    std::vector<std::string> names_;
+    std::string listName_;
+    std::string label_;
+};
+
+// GRID, GRDSET and CORD1x/CORD2x of the cards resolved to basic, the other cards counted in ignoredCards
+// (bdf.cpp; parseBdf is this on splitBulkCards).
+BulkData resolveBulkCards(const std::vector<BulkCard>& cards);
 
 // Writes cards in small or large field (GRID/CORD in bdf.cpp, DMIG in dmig.cpp).
 class CardWriter {

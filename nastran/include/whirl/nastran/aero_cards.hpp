@@ -1,0 +1,217 @@
+// NASTRAN SOL 145 bulk data: the aerodynamic and flutter cards of a deck, read into plain structs.
+//
+// Read: AERO, AEROS, CAERO1, PAERO1, AEFACT, SET1 (with THRU), SET2, SPLINE1, SPLINE2, MKAERO1, MKAERO2,
+// FLFACT (a list, or F1 THRU FNF NF [FMID]), FLUTTER, EIGR, EIGRL and PARAM (WTMASS, LMODES and VREF typed;
+// every PARAM kept as text), with the GRID and coordinate-system cards of bdf.hpp. The field formats,
+// continuations, comments, tabs and INCLUDE (relative to the including file) are those of bdf.hpp. Other cards
+// are skipped and counted in ignoredCards, as readBdf does.
+//
+// Field rules are the MSC/NX Nastran Quick Reference Guide's. A bad field of a card read here is an InputError
+// naming the file and line of the field, the card, its ID and the field: "FILE:LINE: key 'CAERO1 101 field 5
+// (NSPAN)': rule (got ...)". So is a duplicate ID, a second AERO or AEROS, and a reference to a card or system
+// that is not in the deck (CAERO1 PID, CP, LSPAN, LCHORD; SPLINE1/2 CAERO, box range, SETG, CID; FLUTTER DENS,
+// MACH, RFREQ; AERO/AEROS ACSID).
+//
+// Geometry: CAERO1 points 1 and 4 are given in the CP system; the edges 1-2 and 4-3 (chords X12, X43) are
+// parallel to the x axis of the aerodynamic system (ACSID of AERO, else of AEROS, else basic), as the QRG
+// defines them. Both are converted to basic here with the deck's coordinate systems (bdf.hpp).
+//
+// Units: the deck's own; nothing is converted. PARAM WTMASS is recorded (wtmass, 1 when absent) and not
+// applied: NASTRAN multiplies the structural mass matrix by it (mass = WTMASS x the masses as written), not
+// RHOREF or the FLFACT densities. In an in-lbf-s deck with masses in weight units (lbf), WTMASS = 1/g =
+// 1/386.09 = 0.0025901 s^2/in gives masses in lbf-s^2/in (slinch); lengths are in inches, velocities in in/s and
+// densities in lbf-s^2/in^4 (sea level 1.1468e-7). Applying WTMASS and converting units is the caller's.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "whirl/nastran/bdf.hpp"
+
+namespace whirl::nastran {
+
+// AERO: unsteady aerodynamic reference values.
+struct AeroCard {
+    int acsid = 0;                    // aerodynamic coordinate system (rectangular)
+    std::optional<double> velocity;   // VELOCITY (data recovery); blank: none
+    double refc = 0.0;                // reference length of the reduced frequency k = omega REFC / (2 V)
+    double rhoref = 0.0;              // reference density (FLFACT densities are ratios to it)
+    int symxz = 0, symxy = 0;         // symmetry keys: +1 symmetric, -1 antisymmetric, 0 none
+    std::string file;
+    int line = 0;
+};
+
+// AEROS: static aerodynamic reference values.
+struct AerosCard {
+    int acsid = 0, rcsid = 0;
+    double refc = 0.0, refb = 0.0, refs = 0.0;  // reference chord, span, area
+    int symxz = 0, symxy = 0;
+    std::string file;
+    int line = 0;
+};
+
+// CAERO1: a doublet-lattice panel of nspan x nchord boxes numbered from eid (chordwise first).
+struct Caero1Card {
+    int eid = 0, pid = 0, cp = 0;
+    int nspan = 0, nchord = 0;  // equal divisions; 0 when LSPAN/LCHORD gives them
+    int lspan = 0, lchord = 0;  // AEFACT IDs of the divisions; 0 when NSPAN/NCHORD gives them
+    int igid = 0;               // interference group
+    Eigen::Vector3d x1_cp = Eigen::Vector3d::Zero(), x4_cp = Eigen::Vector3d::Zero();  // as given in CP
+    double x12 = 0.0, x43 = 0.0;                                                       // chords along x_aero
+    // corners in basic: 1 and 4 leading edge (inboard, outboard), 2 and 3 trailing edge
+    Eigen::Vector3d x1_basic = Eigen::Vector3d::Zero(), x2_basic = Eigen::Vector3d::Zero(),
+                    x3_basic = Eigen::Vector3d::Zero(), x4_basic = Eigen::Vector3d::Zero();
+    // box edges as fractions 0..1 of the span 1-4 and of the local chord: equal steps, or the AEFACT values
+    std::vector<double> spanDivisions, chordDivisions;
+    int boxCount() const {
+        return static_cast<int>((spanDivisions.size() - 1) * (chordDivisions.size() - 1));
+    }
+    int lastBox() const { return eid + boxCount() - 1; }
+    std::string file;
+    int line = 0;
+};
+
+struct Paero1Card {
+    int pid = 0;
+    std::vector<int> bodies;  // B1..B6 (CAERO2 IDs; blank ones left out)
+    std::string file;
+    int line = 0;
+};
+
+struct AefactCard {
+    int sid = 0;
+    std::vector<double> values;
+    std::string file;
+    int line = 0;
+};
+
+// SET1: grid IDs as listed, "G1 THRU G2" expanded to every ID from G1 to G2.
+struct Set1Card {
+    int sid = 0;
+    std::vector<int> ids;
+    std::string file;
+    int line = 0;
+};
+
+// SET2: the grids inside a prism over part of an aerodynamic panel (fractions of span and chord).
+struct Set2Card {
+    int sid = 0, macro = 0;  // MACRO: the CAERO ID
+    double sp1 = 0.0, sp2 = 0.0, ch1 = 0.0, ch2 = 0.0, zmax = 0.0, zmin = 0.0;
+    std::string file;
+    int line = 0;
+};
+
+// SPLINE1: surface spline from the grids of SETG to boxes box1..box2 of CAERO.
+struct Spline1Card {
+    int eid = 0, caero = 0, box1 = 0, box2 = 0, setg = 0;
+    double dz = 0.0;              // smoothing (0: interpolating)
+    std::string method = "IPS";   // METH: IPS, TPS, FPS
+    std::string usage = "BOTH";   // FORCE, DISP, BOTH
+    int nelem = 10, melem = 10;   // FPS only
+    std::string file;
+    int line = 0;
+};
+
+// SPLINE2: beam spline along the y axis of CID from the grids of SETG to boxes id1..id2 of CAERO.
+struct Spline2Card {
+    int eid = 0, caero = 0, id1 = 0, id2 = 0, setg = 0;
+    double dz = 0.0, dtor = 1.0;  // linear attachment flexibility; torsional / bending flexibility ratio
+    int cid = 0;                  // rectangular system whose y axis is the spline axis
+    std::optional<double> dthx, dthy;  // rotational attachment flexibilities (negative: rotation not attached)
+    std::string usage = "BOTH";
+    std::string file;
+    int line = 0;
+};
+
+// MKAERO1: every combination of machs x kfreqs. MKAERO2: the (mach, k) pairs as listed.
+struct Mkaero1Card {
+    std::vector<double> machs, kfreqs;
+    std::string file;
+    int line = 0;
+};
+struct Mkaero2Card {
+    std::vector<std::pair<double, double>> machK;
+    std::string file;
+    int line = 0;
+};
+
+// FLFACT: the values (density ratios, Mach numbers, reduced frequencies or velocities) with F1 THRU FNF NF
+// FMID expanded as the QRG defines it:
+//   F_i = [F1 (FNF - FMID)(NF - i) + FNF (FMID - F1)(i - 1)] / [(FNF - FMID)(NF - i) + (FMID - F1)(i - 1)],
+// i = 1..NF (FMID blank: (F1 + FNF) / 2, equal steps).
+struct FlfactCard {
+    int sid = 0;
+    std::vector<double> values;
+    bool thru = false;  // given as F1 THRU FNF NF [FMID]
+    std::string file;
+    int line = 0;
+};
+
+enum class FlutterMethod { K, KE, PK, PKNL };
+
+struct FlutterCard {
+    int sid = 0;
+    FlutterMethod method = FlutterMethod::PK;
+    int dens = 0, mach = 0, rfreq = 0;  // FLFACT IDs: density ratios, Mach numbers, k (K, KE) or velocities (PK, PKNL)
+    std::string imeth = "L";            // interpolation of the aerodynamic matrices: L, S, TCUB
+    std::optional<int> nvalue;          // roots printed (blank: LMODES / all)
+    double eps = 1.0e-3;                // PK convergence
+    std::string file;
+    int line = 0;
+};
+
+struct EigrCard {
+    int sid = 0;
+    std::string method;               // LAN, AHOU, GIV, ...
+    std::optional<double> f1, f2;     // frequency range, Hz
+    std::optional<int> ne, nd;        // estimated and desired numbers of roots
+    std::string norm = "MASS";        // MASS, MAX, POINT
+    std::string file;
+    int line = 0;
+};
+
+struct EigrlCard {
+    int sid = 0;
+    std::optional<double> v1, v2;  // frequency range, Hz
+    std::optional<int> nd;
+    std::string norm = "MASS";     // MASS, MAX
+    std::string file;
+    int line = 0;
+};
+
+struct AeroCards {
+    BulkData bulk;  // GRIDs and coordinate systems (bulk.ignoredCards: as ignoredCards)
+    std::optional<AeroCard> aero;
+    std::optional<AerosCard> aeros;
+    std::map<int, Caero1Card> caero1;
+    std::map<int, Paero1Card> paero1;
+    std::map<int, AefactCard> aefact;
+    std::map<int, Set1Card> set1;
+    std::map<int, Set2Card> set2;
+    std::map<int, Spline1Card> spline1;
+    std::map<int, Spline2Card> spline2;
+    std::vector<Mkaero1Card> mkaero1;  // in deck order (INCLUDE files in place)
+    std::vector<Mkaero2Card> mkaero2;
+    std::map<int, FlfactCard> flfact;
+    std::map<int, FlutterCard> flutter;
+    std::map<int, EigrCard> eigr;
+    std::map<int, EigrlCard> eigrl;
+    double wtmass = 1.0;             // PARAM WTMASS (recorded, not applied: see above)
+    std::optional<int> lmodes;       // PARAM LMODES: modes used in the flutter analysis
+    std::optional<double> vref;      // PARAM VREF: printed velocities are V / VREF
+    std::map<std::string, std::string> params;  // every PARAM: name -> its first value as written
+    std::map<std::string, int> ignoredCards;    // cards read by neither this reader nor readBdf
+};
+
+// Reads the deck (file or text); InputError as described above.
+AeroCards readAeroCards(const std::string& path);
+AeroCards parseAeroCards(const std::string& text, const std::string& file);
+
+const char* toString(FlutterMethod m);
+
+}  // namespace whirl::nastran
