@@ -55,7 +55,7 @@ HubMotion HubMotion::harmonic(const std::array<double, 6>& amp, const std::array
 // ---- CarrierMotion -----------------------------------------------------------------------------
 CarrierMotion::CarrierMotion(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::MobilizedBody& carrier, HubMotion m,
                              bool mirror)
-    : matter_(matter), carrier_(carrier), m_(std::move(m)), mirror_(mirror) {}
+    : matter_(matter), carrier_(carrier.getMobilizedBodyIndex()), m_(std::move(m)), mirror_(mirror) {}
 
 void CarrierMotion::realizeTopology(SimTK::State& s) const {
     piece_ = matter_.allocateDiscreteVariable(s, SimTK::Stage::Time, new SimTK::Value<int>(-1));
@@ -91,7 +91,7 @@ const SimTK::Vector_<SimTK::SpatialVec>& CarrierMotion::getBodyAccelerations(con
         a.udot = 0.0;
         double qdd[6];
         fill(s, qdd, 2);
-        const int u0 = carrier_.getFirstUIndex(s);
+        const int u0 = matter_.getMobilizedBody(carrier_).getFirstUIndex(s);
         for (int i = 0; i < 6; ++i) a.udot[u0 + i] = qdd[i];
         matter_.calcBodyAccelerationFromUDot(s, a.udot, a.A_GB);
         matter_.markCacheValueRealized(s, acc_);

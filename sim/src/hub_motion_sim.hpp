@@ -49,7 +49,9 @@ private:
     void fill(const SimTK::State& s, SimTK::Real* out, int which) const;
 
     const SimTK::SimbodyMatterSubsystem& matter_;
-    SimTK::MobilizedBody carrier_;
+    // the carrier by its index, not a MobilizedBody handle: handles are reference counted, and one held by the
+    // carrier's own Motion would keep the carrier (and the System's bodies) alive after the System is gone
+    SimTK::MobilizedBodyIndex carrier_;
     HubMotion m_;
     bool mirror_;
     mutable SimTK::DiscreteVariableIndex piece_;  // set in realizeTopology (Simbody's const topology realization)
