@@ -2,7 +2,7 @@ include(GoogleTest)
 # Unit and physics-verification tests. Each test file cites the reference it checks against.
 
 # Test tiers, as ctest labels: `fast` (unit and physics tests of the libraries, seconds each: the whole tier takes
-# about a minute on 2 cores), `slow` (long Simbody runs, the CalculiX and Goland cross-checks: minutes), `cli` (tests
+# under 20 s on 2 idle cores), `slow` (long Simbody runs, the CalculiX and Goland cross-checks: minutes), `cli` (tests
 # that run the `whirl` program or its scripts). `ctest -L fast` runs one tier; CI runs all of them.
 # whirl_add_test(NAME LIBRARY [TIMEOUT seconds] [LABEL fast|slow|cli] SOURCES...): a GoogleTest executable linked to
 # LIBRARY, with WHIRL_SOURCE_DIR defined (model files), its tests discovered into ctest with the label (default fast).
