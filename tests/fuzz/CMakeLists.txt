@@ -1,7 +1,8 @@
 # Fuzz targets (issue 13): one libFuzzer program per reader, built only with -DWHIRL_FUZZ=ON in a clang build
-# whose whole project is instrumented (scripts/fuzz.sh configures build-fuzz/ with CC=clang CXX=clang++ and
-# -fsanitize=fuzzer-no-link,address,undefined for every library). Seed corpora: tests/fuzz/corpus/<target>/.
-# They are not ctest tests: .ci/run runs scripts/fuzz.sh (60 s per target) after the README's test command.
+# whose whole project is instrumented (scripts/instrumented_build.sh configures build-asan/ with clang-14 and
+# -fsanitize=fuzzer-no-link,address,undefined for every library; scripts/sanitize.sh runs the unit tests there).
+# Seed corpora: tests/fuzz/corpus/<target>/. They are not ctest tests: .ci/run runs scripts/fuzz.sh (15 s per target)
+# after the README's test command and scripts/sanitize.sh.
 option(WHIRL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 if(WHIRL_FUZZ)
